@@ -1,9 +1,14 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
+
 #include "bindings.hpp"
 #include "cmocap/contours/propagate.hpp"
 #include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/frame_tracker.hpp"
 #include "cmocap/tracking/snake.hpp"
 #include "cmocap/tracking/tracker.hpp"
 #include "ndarray.hpp"
@@ -38,6 +43,69 @@ py::array_t<bool> flags_array(const std::vector<bool>& flags) {
 TrackSettings settings_or_default(const py::object& settings) {
   return settings.is_none() ? TrackSettings{} : settings.cast<TrackSettings>();
 }
+
+std::map<int, Points> keys_from(const py::object& keys, const std::string& prefix) {
+  std::map<int, Points> key_map;
+  if (keys.is_none()) return key_map;
+  if (!py::isinstance<py::dict>(keys)) throw py::type_error(prefix + "keys must be a dict {frame: (N, 2) points}");
+  for (const auto& [frame, value] : keys.cast<py::dict>()) {
+    const std::string what = prefix + "keys[" + std::string(py::str(frame)) + "]";
+    key_map[frame.cast<int>()] = points_from_array(value, what.c_str());
+  }
+  return key_map;
+}
+
+// (points (F, N, 2), confidence (F,), outside (F, N)) of one contour's tracked frames.
+py::tuple result_arrays(const std::vector<TrackedFrame>& tracked) {
+  const auto n_frames = static_cast<py::ssize_t>(tracked.size());
+  const auto n = static_cast<py::ssize_t>(tracked.empty() ? 0 : tracked.front().points.size());
+  py::array_t<double> pts({n_frames, n, py::ssize_t{2}});
+  py::array_t<double> conf(n_frames);
+  py::array_t<bool> outside({n_frames, n});
+  auto p = pts.mutable_unchecked<3>();
+  auto c = conf.mutable_unchecked<1>();
+  auto o = outside.mutable_unchecked<2>();
+  for (py::ssize_t f = 0; f < n_frames; ++f) {
+    const TrackedFrame& t = tracked[static_cast<size_t>(f)];
+    c(f) = t.confidence;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      p(f, i, 0) = t.points[static_cast<size_t>(i)].x;
+      p(f, i, 1) = t.points[static_cast<size_t>(i)].y;
+      o(f, i) = t.outside[static_cast<size_t>(i)];
+    }
+  }
+  return py::make_tuple(pts, conf, outside);
+}
+
+py::tuple frame_result(const TrackedFrame& t) {
+  return py::make_tuple(array_from_points(t.points), t.confidence, flags_array(t.outside));
+}
+
+// A contour given as a dict: its fields are checked by name so that a typo is an error, not a default.
+py::dict contour_dict(const py::handle& item, size_t k, std::initializer_list<const char*> allowed) {
+  const std::string where = "contours[" + std::to_string(k) + "]";
+  if (!py::isinstance<py::dict>(item)) throw py::type_error(where + " must be a dict");
+  py::dict d = py::reinterpret_borrow<py::dict>(item);
+  for (const auto& [name, value] : d) {
+    const std::string key = py::str(name);
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; }))
+      throw py::value_error(where + ": unknown field '" + key + "'");
+  }
+  if (!d.contains("points")) throw py::value_error(where + ": needs 'points'");
+  return d;
+}
+
+template <typename T>
+T field_or(const py::dict& d, const char* name, T fallback) {
+  return d.contains(name) ? d[name].cast<T>() : fallback;
+}
+
+// The Python FrameTracker: keeps the frames alive and lets one thread at a time use the tracker.
+struct PyFrameTracker {
+  std::shared_ptr<FrameProvider> frames;
+  std::unique_ptr<FrameTracker> tracker;
+  std::mutex mutex;
+};
 
 void bind_settings(py::module_& m) {
   py::class_<SnakeSettings>(m, "SnakeSettings", R"doc(
@@ -82,6 +150,9 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Predict motion from Lucas-Kanade corners inside (closed) or near (open) the contour. Default True.")
       .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 21.")
       .def_readwrite("lk_levels", &TrackSettings::lk_levels, "LK pyramid levels. Default 3.")
+      .def_readwrite("lk_iterations", &TrackSettings::lk_iterations, "LK iterations per pyramid level at most. Default 30.")
+      .def_readwrite("lk_epsilon", &TrackSettings::lk_epsilon,
+                     "LK stops on a level once an update moves a corner less than this, px. Default 0.01.")
       .def_readwrite("max_corners", &TrackSettings::max_corners, "Corners tracked per contour. Default 400.")
       .def_readwrite("fb_threshold", &TrackSettings::fb_threshold,
                      "Forward-backward error above which a corner is dropped, px. Default 1.0.")
@@ -159,38 +230,14 @@ void bind_tracking(py::module_& m) {
          bool closed, const py::object& settings) {
         const std::shared_ptr<FrameProvider> provider = frames_from(frames);
         const Points start = points_from_array(points, "points");
-        std::map<int, Points> key_map;
-        if (!keys.is_none()) {
-          if (!py::isinstance<py::dict>(keys)) throw py::type_error("keys must be a dict {frame: (N, 2) points}");
-          for (const auto& [frame, value] : keys.cast<py::dict>()) {
-            const std::string what = "keys[" + std::string(py::str(frame)) + "]";
-            key_map[frame.cast<int>()] = points_from_array(value, what.c_str());
-          }
-        }
+        const std::map<int, Points> key_map = keys_from(keys, "");
         const TrackSettings s = settings_or_default(settings);
         std::vector<TrackedFrame> tracked;
         {
           py::gil_scoped_release release;
           tracked = track_range(*provider, start_frame, end_frame, start, key_map, closed, s);
         }
-        const auto n_frames = static_cast<py::ssize_t>(tracked.size());
-        const auto n = static_cast<py::ssize_t>(start.size());
-        py::array_t<double> pts({n_frames, n, py::ssize_t{2}});
-        py::array_t<double> conf(n_frames);
-        py::array_t<bool> outside({n_frames, n});
-        auto p = pts.mutable_unchecked<3>();
-        auto c = conf.mutable_unchecked<1>();
-        auto o = outside.mutable_unchecked<2>();
-        for (py::ssize_t f = 0; f < n_frames; ++f) {
-          const TrackedFrame& t = tracked[static_cast<size_t>(f)];
-          c(f) = t.confidence;
-          for (py::ssize_t i = 0; i < n; ++i) {
-            p(f, i, 0) = t.points[static_cast<size_t>(i)].x;
-            p(f, i, 1) = t.points[static_cast<size_t>(i)].y;
-            o(f, i) = t.outside[static_cast<size_t>(i)];
-          }
-        }
-        return py::make_tuple(pts, conf, outside);
+        return result_arrays(tracked);
       },
       py::arg("frames"), py::arg("start_frame"), py::arg("points"), py::arg("end_frame"), py::arg("keys") = py::none(),
       py::arg("closed") = true, py::arg("settings") = py::none(), R"doc(
@@ -217,7 +264,7 @@ The GIL is released while tracking.)doc");
           py::gil_scoped_release release;
           t = track_step(*provider, from_frame, to_frame, at_from, before, closed, s);
         }
-        return py::make_tuple(array_from_points(t.points), t.confidence, flags_array(t.outside));
+        return frame_result(t);
       },
       py::arg("frames"), py::arg("from_frame"), py::arg("to_frame"), py::arg("points"), py::arg("previous") = py::none(),
       py::arg("closed") = true, py::arg("settings") = py::none(), R"doc(
@@ -225,6 +272,119 @@ Track one step: the contour `points` (N, 2) at `from_frame` to `to_frame`, for i
 progress and cancelling. `previous` is the contour at the frame before from_frame (in the tracking
 direction) or None; it gives a constant-velocity guess when motion prediction finds nothing.
 Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors as in track_contour.)doc");
+
+  m.def(
+      "track_contours",
+      [](const py::object& frames, const py::sequence& contours) {
+        const std::shared_ptr<FrameProvider> provider = frames_from(frames);
+        if (py::isinstance<py::str>(contours)) throw py::type_error("contours must be a list of dicts");
+        std::vector<ContourTrack> jobs;
+        for (size_t k = 0; k < contours.size(); ++k) {
+          const py::dict d = contour_dict(contours[k], k, {"points", "start_frame", "end_frame", "keys", "closed", "settings"});
+          const std::string prefix = "contours[" + std::to_string(k) + "].";
+          if (!d.contains("start_frame") || !d.contains("end_frame"))
+            throw py::value_error("contours[" + std::to_string(k) + "]: needs 'start_frame' and 'end_frame'");
+          ContourTrack c;
+          c.start = d["start_frame"].cast<int>();
+          c.end = d["end_frame"].cast<int>();
+          c.points = points_from_array(d["points"], (prefix + "points").c_str());
+          c.keys = keys_from(d.contains("keys") ? py::object(d["keys"]) : py::none(), prefix);
+          c.closed = field_or<bool>(d, "closed", true);
+          c.settings = settings_or_default(d.contains("settings") ? py::object(d["settings"]) : py::none());
+          jobs.push_back(std::move(c));
+        }
+        std::vector<std::vector<TrackedFrame>> tracked;
+        {
+          py::gil_scoped_release release;
+          tracked = track_contours(*provider, jobs);
+        }
+        py::list out;
+        for (const auto& t : tracked) out.append(result_arrays(t));
+        return out;
+      },
+      py::arg("frames"), py::arg("contours"), R"doc(
+Track several contours of one clip together (the per-frame work is shared, contours run in parallel on
+cmocap.get_num_threads() threads). `contours` is a list of dicts with the arguments of track_contour:
+{"points": (N, 2), "start_frame": int, "end_frame": int, "keys": {frame: (N, 2)} (optional),
+"closed": bool (default True), "settings": TrackSettings (optional)}; each may have its own range, keys
+and settings. Returns a list with one (points, confidence, outside) tuple per contour, exactly what
+track_contour returns for it alone. Errors as track_contour (raised before any work), and ValueError
+for a missing or unknown dict field. The GIL is released while tracking.)doc");
+
+  py::class_<PyFrameTracker>(m, "FrameTracker", R"doc(
+Interactive tracking of several contours, one frame per advance(): results can be shown as they come,
+tracking stops when the caller stops calling, and a contour can be corrected (set_points) in between.
+Per-frame work is shared by the contours as in track_contours.)doc")
+      .def(py::init([](const py::object& frames, int start_frame, int end_frame, const py::sequence& contours) {
+             auto t = std::make_unique<PyFrameTracker>();
+             t->frames = frames_from(frames);
+             if (py::isinstance<py::str>(contours)) throw py::type_error("contours must be a list of dicts");
+             std::vector<FrameTracker::Contour> list;
+             for (size_t k = 0; k < contours.size(); ++k) {
+               const py::dict d = contour_dict(contours[k], k, {"points", "closed", "settings"});
+               const std::string what = "contours[" + std::to_string(k) + "].points";
+               list.push_back({points_from_array(d["points"], what.c_str()), field_or<bool>(d, "closed", true),
+                               settings_or_default(d.contains("settings") ? py::object(d["settings"]) : py::none())});
+             }
+             py::gil_scoped_release release;  // learning the colour models at the start frame takes a while
+             t->tracker = std::make_unique<FrameTracker>(*t->frames, start_frame, end_frame, std::move(list));
+             return t;
+           }),
+           py::arg("frames"), py::arg("start_frame"), py::arg("end_frame"), py::arg("contours"), R"doc(
+frames: a cmocap.FrameProvider or a list of numpy images. contours: a list of dicts {"points": (N, 2) at
+start_frame, "closed": bool (default True), "settings": TrackSettings (optional)}. Tracks from start_frame
+towards end_frame (before it: backward). IndexError for frames outside the clip, ValueError for bad contours.)doc")
+      .def_property_readonly("start_frame", [](const PyFrameTracker& t) { return t.tracker->start(); })
+      .def_property_readonly("end_frame", [](const PyFrameTracker& t) { return t.tracker->end(); })
+      .def_property_readonly("frame", [](PyFrameTracker& t) {
+        const std::lock_guard<std::mutex> lock(t.mutex);
+        return t.tracker->frame();
+      }, "The frame the contours are at: start_frame, then each frame advanced to.")
+      .def_property_readonly("done", [](PyFrameTracker& t) {
+        const std::lock_guard<std::mutex> lock(t.mutex);
+        return t.tracker->done();
+      }, "True once frame == end_frame.")
+      .def("__len__", [](const PyFrameTracker& t) { return t.tracker->size(); })
+      .def(
+          "advance",
+          [](PyFrameTracker& t) {
+            std::vector<TrackedFrame> step;
+            {
+              py::gil_scoped_release release;
+              const std::lock_guard<std::mutex> lock(t.mutex);
+              step = t.tracker->advance();
+            }
+            py::list out;
+            for (const auto& f : step) out.append(frame_result(f));
+            return out;
+          },
+          R"doc(Track every contour into the next frame. Returns one (points (N, 2), confidence, outside (N,))
+tuple per contour, in order; the new frame is `frame`. IndexError when done. Releases the GIL.)doc")
+      .def(
+          "set_points",
+          [](PyFrameTracker& t, size_t i, const py::object& points) {
+            const Points p = points_from_array(points, "points");
+            py::gil_scoped_release release;
+            const std::lock_guard<std::mutex> lock(t.mutex);
+            t.tracker->set_points(i, p);
+          },
+          py::arg("index"), py::arg("points"),
+          "Replace contour `index` at the current frame (a correction): tracking goes on from it. IndexError for "
+          "a bad index, ValueError for bad points or another point count.")
+      .def(
+          "points",
+          [](PyFrameTracker& t, size_t i) {
+            const std::lock_guard<std::mutex> lock(t.mutex);
+            return array_from_points(t.tracker->points(i));
+          },
+          py::arg("index"), "Contour `index` at the current frame, (N, 2).");
+
+  m.def(
+      "set_num_threads", [](int n) { cv::setNumThreads(n); }, py::arg("count"),
+      "Threads OpenCV (and so the tracker's per-contour parallelism) may use; 0 or 1 runs everything on the "
+      "calling thread, a negative count restores the default (all cores). Process-wide.");
+  m.def(
+      "get_num_threads", [] { return cv::getNumThreads(); }, "Threads OpenCV and the tracker use (see set_num_threads).");
 }
 
 }  // namespace cmocap::py_bind

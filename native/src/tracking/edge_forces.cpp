@@ -21,6 +21,18 @@ cv::Mat edge_strength(const cv::Mat& grey, double sigma, double contrast) {
   return magnitude;
 }
 
+int edge_map_margin(double sigma) {
+  // OpenCV's Gaussian kernel for float images reaches 4 sigma; each Sobel one more pixel; one spare.
+  return static_cast<int>(std::lround(sigma * 4.0)) + 3;
+}
+
+void compute_edge_tile(const cv::Mat& padded, cv::Rect inner, double sigma, double contrast, cv::Mat& out) {
+  const cv::Mat strength = edge_strength(padded, sigma, contrast);
+  const ForceField field = gradient_field(strength, {});
+  const cv::Mat planes[] = {strength(inner), field.fx(inner), field.fy(inner)};
+  cv::merge(planes, 3, out);
+}
+
 ForceField gradient_field(const cv::Mat& energy, cv::Point2d origin) {
   ForceField field{cv::Mat(), cv::Mat(), origin};
   cv::Sobel(energy, field.fx, CV_32F, 1, 0, 3, 1.0 / 8.0);

@@ -1,5 +1,7 @@
 #include "cmocap/tracking/motion.hpp"
 
+#include "cmocap/tracking/corners.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
@@ -33,45 +35,52 @@ glm::dvec2 apply(const cv::Mat& h, glm::dvec2 p) {
 
 }  // namespace
 
-PyramidFrame make_pyramid_frame(const cv::Mat& grey, const TrackSettings& settings) {
-  PyramidFrame f{grey, {}};
-  cv::buildOpticalFlowPyramid(grey, f.pyramid, cv::Size(settings.lk_window, settings.lk_window), settings.lk_levels);
-  return f;
-}
-
-MotionEstimate predict_motion(const PyramidFrame& from, const PyramidFrame& to, const Points& points, bool closed,
+MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
                               const TrackSettings& s) {
   MotionEstimate est;
   est.points = points;
-  const cv::Rect roi = contour_box(points, s.feature_band + 2.0, from.grey.size());
+  const cv::Rect roi = contour_box(points, s.feature_band + 2.0, from.grey().size());
   if (roi.width < 3 || roi.height < 3) return est;
   // Closed contours: corners inside only (outside is background moving its own way); open ones: both sides.
   cv::Mat mask = contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi);
   if (closed) cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
-  std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(from.grey(roi), corners, s.max_corners, 0.005, 4.0, mask, 5);
+  // Shi-Tomasi corners (5 px blocks, quality 0.005 of the best, 4 px apart) from the frame's shared map.
+  const std::vector<cv::Point2f> corners = select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
   est.corners = static_cast<int>(corners.size());
   if (corners.empty()) return est;
-  for (auto& c : corners) c += cv::Point2f(static_cast<float>(roi.x), static_cast<float>(roi.y));
 
-  const cv::Size window(s.lk_window, s.lk_window);
-  const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
-  std::vector<cv::Point2f> forward, backward;
-  std::vector<uchar> ok_f, ok_b;
-  std::vector<float> err;
-  cv::calcOpticalFlowPyrLK(from.pyramid, to.pyramid, corners, forward, ok_f, err, window, s.lk_levels, term);
-  backward = corners;
-  cv::calcOpticalFlowPyrLK(to.pyramid, from.pyramid, forward, backward, ok_b, err, window, s.lk_levels, term,
-                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  // Forward and back with LK; corners another contour already tracked between these frames are reused.
+  CornerFlows& cache = to.flows_from(from.index(), {s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon});
+  std::vector<CornerFlow> flows(corners.size());
+  std::vector<cv::Point2f> missing;
+  std::vector<size_t> slot;
+  for (size_t k = 0; k < corners.size(); ++k)
+    if (!cache.find(corners[k], flows[k])) missing.push_back(corners[k]), slot.push_back(k);
+  if (!missing.empty()) {
+    const cv::Size window(s.lk_window, s.lk_window);
+    const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, s.lk_iterations, s.lk_epsilon);
+    std::vector<cv::Point2f> forward, backward = missing;
+    std::vector<uchar> ok_f, ok_b;
+    std::vector<float> err;
+    const std::vector<cv::Mat>& from_pyramid = from.pyramid(s.lk_window, s.lk_levels);
+    const std::vector<cv::Mat>& to_pyramid = to.pyramid(s.lk_window, s.lk_levels);
+    cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term);
+    cv::calcOpticalFlowPyrLK(to_pyramid, from_pyramid, forward, backward, ok_b, err, window, s.lk_levels, term,
+                             cv::OPTFLOW_USE_INITIAL_FLOW);
+    for (size_t j = 0; j < missing.size(); ++j) {
+      flows[slot[j]] = {forward[j], backward[j], ok_f[j] && ok_b[j]};
+      cache.insert(missing[j], flows[slot[j]]);
+    }
+  }
 
   std::vector<cv::Point2f> src, dst;
   std::vector<double> fb;
   for (size_t k = 0; k < corners.size(); ++k) {
-    if (!ok_f[k] || !ok_b[k]) continue;
-    const double e = std::hypot(backward[k].x - corners[k].x, backward[k].y - corners[k].y);
+    if (!flows[k].ok) continue;
+    const double e = std::hypot(flows[k].backward.x - corners[k].x, flows[k].backward.y - corners[k].y);
     if (e > s.fb_threshold) continue;
     src.push_back(corners[k]);
-    dst.push_back(forward[k]);
+    dst.push_back(flows[k].forward);
     fb.push_back(e);
   }
   est.tracked = static_cast<int>(src.size());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "cmocap/core/errors.hpp"
 #include "cmocap/tracking/edge_forces.hpp"
 #include "cmocap/tracking/regions.hpp"
 
@@ -39,39 +40,62 @@ cv::Mat internal_matrix(int n, bool closed, double elasticity, double stiffness)
   return a;
 }
 
-Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const SnakeSettings& s) {
-  validate_contour(points, closed, "snake");
-  const int n = static_cast<int>(points.size());
+SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s)
+    : internal(internal_matrix(n, closed, s.elasticity, s.stiffness)), n_(n), closed_(closed) {
   const double step = std::max(s.step, 1e-6);
-  const bool fixed = !closed && s.fixed_ends;
-
-  // Semi-implicit system: (A + I/step) x_new = x_old/step + A x_rest + f(x_old).
-  const cv::Mat a = internal_matrix(n, closed, s.elasticity, s.stiffness);
-  cv::Mat system = a + cv::Mat::eye(n, n, CV_64F) / step;
-  if (fixed)
+  cv::Mat system = internal + cv::Mat::eye(n, n, CV_64F) / step;
+  if (!closed && s.fixed_ends)
     for (int r : {0, n - 1}) {
       system.row(r).setTo(0.0);
       system.at<double>(r, r) = 1.0;
     }
-  cv::Mat inverse;
   cv::invert(system, inverse, cv::DECOMP_LU);
+}
 
+Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const SnakeSettings& s) {
+  validate_contour(points, closed, "snake");
+  const TiledMap edges(grey, 3, edge_map_margin(s.edge_sigma), [&s](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
+    compute_edge_tile(padded, inner, s.edge_sigma, s.edge_contrast, out);
+  });
+  return relax_snake(points, closed, edges, s, SnakeSystem(static_cast<int>(points.size()), closed, s));
+}
+
+Points relax_snake(const Points& points, bool closed, const TiledMap& edges, const SnakeSettings& s,
+                   const SnakeSystem& system) {
+  validate_contour(points, closed, "snake");
+  const int n = static_cast<int>(points.size());
+  if (!system.fits(n, closed)) throw InvalidArgument("snake: the system was made for another contour");
+  const double step = std::max(s.step, 1e-6);
+  const bool fixed = !closed && s.fixed_ends;
+
+  // Semi-implicit system: (A + I/step) x_new = x_old/step + A x_rest + f(x_old).
   cv::Mat x(n, 2, CV_64F);
   for (int i = 0; i < n; ++i) x.at<double>(i, 0) = points[i].x, x.at<double>(i, 1) = points[i].y;
-  const cv::Mat rest_term = s.rest_shape ? cv::Mat(a * x) : cv::Mat::zeros(n, 2, CV_64F);
+  const cv::Mat rest_term = s.rest_shape ? cv::Mat(system.internal * x) : cv::Mat::zeros(n, 2, CV_64F);
 
-  ForceField field;
-  const bool external = s.edge_weight != 0.0 && !grey.empty();
-  if (external) {
-    const double reach = 3.0 * s.edge_sigma + 4.0 + (s.gradient_vector_flow ? s.gvf_iterations : 0);
-    const cv::Rect roi = contour_box(points, reach + s.iterations, grey.size());
+  // External force: the edge map's gradient sampled where the points are (tiles shared with other
+  // contours), or its gradient vector flow diffused over a box around the contour.
+  const bool external = s.edge_weight != 0.0;
+  ForceField gvf;
+  if (external && s.gradient_vector_flow) {
+    const double reach = 3.0 * s.edge_sigma + 4.0 + s.gvf_iterations;
+    const cv::Rect roi = contour_box(points, reach + s.iterations, edges.size());
     if (roi.width >= 3 && roi.height >= 3) {
-      const cv::Mat energy = edge_strength(grey(roi), s.edge_sigma, s.edge_contrast);
-      const cv::Point2d origin(roi.x, roi.y);
-      field = s.gradient_vector_flow ? gradient_vector_flow(energy, origin, s.gvf_mu, s.gvf_iterations)
-                                     : gradient_field(energy, origin);
+      cv::Mat energy;
+      edges.copy(roi, 0, energy);
+      gvf = gradient_vector_flow(energy, cv::Point2d(roi.x, roi.y), s.gvf_mu, s.gvf_iterations);
     }
   }
+  const cv::Size size = edges.size();
+  auto force_at = [&](glm::dvec2 p) -> glm::dvec2 {
+    if (s.gradient_vector_flow) {
+      if (gvf.fx.empty()) return {0.0, 0.0};
+      const cv::Point2d e = sample(gvf, p.x, p.y);
+      return {e.x, e.y};
+    }
+    if (!(p.x >= 0.0 && p.y >= 0.0 && p.x <= size.width - 1 && p.y <= size.height - 1)) return {0.0, 0.0};
+    return {edges.bilinear(p.x, p.y, 1), edges.bilinear(p.x, p.y, 2)};
+  };
 
   Points current = points;
   cv::Mat rhs(n, 2, CV_64F);
@@ -79,9 +103,8 @@ Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const
     const Points nrm = normals(current, closed);
     for (int i = 0; i < n; ++i) {
       glm::dvec2 f = s.gravity;
-      if (!field.fx.empty()) {
-        const cv::Point2d e = sample(field, current[i].x, current[i].y);
-        glm::dvec2 fe(e.x, e.y);
+      if (external) {
+        glm::dvec2 fe = force_at(current[i]);
         if (s.normal_external_only) fe = nrm[i] * (fe.x * nrm[i].x + fe.y * nrm[i].y);
         f += s.edge_weight * fe;
       }
@@ -90,7 +113,7 @@ Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const
     }
     if (fixed)
       for (int r : {0, n - 1}) rhs.at<double>(r, 0) = points[r].x, rhs.at<double>(r, 1) = points[r].y;
-    const cv::Mat next = inverse * rhs;
+    const cv::Mat next = system.inverse * rhs;
     for (int i = 0; i < n; ++i) current[i] = {next.at<double>(i, 0), next.at<double>(i, 1)};
   }
   return current;

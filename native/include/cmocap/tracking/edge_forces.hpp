@@ -15,6 +15,11 @@ struct ForceField {
 // levels per px), clipped at 1. Input 8-bit greyscale, output CV_32F of the same size.
 cv::Mat edge_strength(const cv::Mat& grey, double sigma, double contrast);
 
+// The snake's edge map for TiledMap tiles: channel 0 the edge strength above, channels 1-2 its gradient
+// (x, y) in 1/px, on the pixels `inner` of the grey cut `padded`. edge_map_margin is the filters' reach, px.
+int edge_map_margin(double sigma);
+void compute_edge_tile(const cv::Mat& padded, cv::Rect inner, double sigma, double contrast, cv::Mat& out);
+
 // The gradient of `energy` (CV_32F) in units of 1/px.
 ForceField gradient_field(const cv::Mat& energy, cv::Point2d origin);
 

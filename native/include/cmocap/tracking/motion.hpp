@@ -8,16 +8,9 @@
 #include "cmocap/contours/contour.hpp"
 #include "cmocap/tracking/regions.hpp"
 #include "cmocap/tracking/settings.hpp"
+#include "cmocap/tracking/shared_frame.hpp"
 
 namespace cmocap {
-
-// A greyscale frame with its LK pyramid, built once per frame and shared by every contour.
-struct PyramidFrame {
-  cv::Mat grey;                  // 8-bit
-  std::vector<cv::Mat> pyramid;  // cv::buildOpticalFlowPyramid output
-};
-
-PyramidFrame make_pyramid_frame(const cv::Mat& grey, const TrackSettings& settings);
 
 struct MotionEstimate {
   Points points;            // the predicted contour in the new frame
@@ -27,9 +20,9 @@ struct MotionEstimate {
   double fb_median = 0.0;   // median forward-backward error of the tracked corners, px
 };
 
-// Predicts where `points` (at frame `from`) are in frame `to`. With no usable corners the contour is
-// returned unchanged (tracked == 0).
-MotionEstimate predict_motion(const PyramidFrame& from, const PyramidFrame& to, const Points& points, bool closed,
+// Predicts where `points` (at frame `from`) are in frame `to`, using (and filling) the frames' shared
+// pyramids and corner map. With no usable corners the contour is returned unchanged (tracked == 0).
+MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
                               const TrackSettings& settings);
 
 }  // namespace cmocap

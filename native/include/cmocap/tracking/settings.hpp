@@ -49,6 +49,8 @@ struct TrackSettings {
   bool predict_motion = true;
   int lk_window = 21;            // LK window side, px
   int lk_levels = 3;             // LK pyramid levels above the frame, count
+  int lk_iterations = 30;        // LK iterations per pyramid level at most, count
+  double lk_epsilon = 0.01;      // LK stops on a level once an update moves the corner less than this, px
   int max_corners = 400;         // corners tracked per contour, count
   double fb_threshold = 1.0;     // forward-backward error above which a corner is rejected, px
   double ransac_threshold = 2.0; // RANSAC inlier distance for the global motion, px

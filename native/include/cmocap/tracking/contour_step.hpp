@@ -1,0 +1,32 @@
+#pragma once
+// One contour's state while it is tracked through a run of frames, and its step from one frame to the next
+// on the frames' shared data. Steps of different contours are independent: they may run in parallel.
+
+#include <optional>
+
+#include "cmocap/contours/contour.hpp"
+#include "cmocap/tracking/segment.hpp"
+#include "cmocap/tracking/settings.hpp"
+#include "cmocap/tracking/shared_frame.hpp"
+#include "cmocap/tracking/snake.hpp"
+#include "cmocap/tracking/tracker.hpp"
+
+namespace cmocap {
+
+struct ContourRun {
+  ContourRun(bool closed_contour, const TrackSettings& track_settings) : closed(closed_contour), settings(track_settings) {}
+  bool closed;
+  TrackSettings settings;
+  Points current;  // the contour at the run's current frame
+  Points before;   // at the frame before it in the tracking direction, or empty
+  AppearanceModel model;  // the inside's colours, learned where the run was (re)started
+  SnakeSystem snake;      // made once for the contour's size
+};
+
+// (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.
+void restart_run(ContourRun& run, SharedFrame& frame, const Points& points);
+
+// Tracks the run's contour from `from` (its current frame) to `to` and moves the run there.
+TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to);
+
+}  // namespace cmocap

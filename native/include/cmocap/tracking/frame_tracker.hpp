@@ -1,0 +1,65 @@
+#pragma once
+// Tracking several contours of one clip together: each frame's shared work (grey frame, pyramids, edge and
+// corner maps) is done once for all of them and their steps run in parallel (cv::getNumThreads() threads).
+// Every contour keeps its own settings and gets exactly the result it would get tracked alone.
+
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "cmocap/contours/contour.hpp"
+#include "cmocap/images/frames.hpp"
+#include "cmocap/tracking/settings.hpp"
+#include "cmocap/tracking/tracker.hpp"
+
+namespace cmocap {
+
+class Sweep;
+
+// Interactive tracking: all contours from frame `start` towards `end`, one frame per advance(), so that the
+// user interface can show each frame's result as it comes, stop between frames (just stop calling), and
+// correct a contour (set_points) before going on.
+class FrameTracker {
+ public:
+  struct Contour {
+    Points points;  // at the start frame
+    bool closed = true;
+    TrackSettings settings;
+  };
+  // Throws OutOfRange for frames outside the clip, InvalidArgument for no or bad contours.
+  FrameTracker(FrameProvider& frames, int start, int end, std::vector<Contour> contours);
+  ~FrameTracker();
+  FrameTracker(const FrameTracker&) = delete;
+  FrameTracker& operator=(const FrameTracker&) = delete;
+
+  int start() const { return start_; }
+  int end() const { return end_; }
+  int frame() const;   // the frame the contours are at: start, then each frame advanced to
+  bool done() const;   // frame() == end()
+  size_t size() const { return count_; }
+  // Tracks every contour into the next frame; their results there, in order. Throws OutOfRange when done.
+  std::vector<TrackedFrame> advance();
+  // Replaces contour i at the current frame (a user's correction, or a key): tracking goes on from it.
+  void set_points(size_t i, const Points& points);
+  const Points& points(size_t i) const;
+
+ private:
+  int start_, end_;
+  size_t count_;
+  std::unique_ptr<Sweep> sweep_;
+};
+
+// A contour for track_contours: as the arguments of track_range.
+struct ContourTrack {
+  int start = 0, end = 0;
+  Points points;               // at start
+  std::map<int, Points> keys;  // user key contours inside the range
+  bool closed = true;
+  TrackSettings settings;
+};
+
+// track_range for several contours at once (each may have its own range, keys and settings), sharing
+// per-frame work: result k equals track_range of contour k alone. Throws as track_range, before any work.
+std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours);
+
+}  // namespace cmocap

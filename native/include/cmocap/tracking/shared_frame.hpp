@@ -1,0 +1,96 @@
+#pragma once
+// The work every contour tracked in a frame shares, done once per frame however many contours there are: the
+// colour and grey frame, the Lucas-Kanade pyramids, and the edge and corner maps (computed lazily in tiles,
+// only near the contours). A sweep through a clip reuses two of these, rebuilding the pyramids in place:
+// fresh multi-megabyte buffers every frame cost more in page faults than building them does.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <opencv2/core/mat.hpp>
+#include <tuple>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "cmocap/images/frames.hpp"
+#include "cmocap/tracking/tiled_map.hpp"
+
+namespace cmocap {
+
+// Lucas-Kanade results of single corners (whole pixels) tracked from another frame into this one and back:
+// contours whose regions overlap pick the same corners, and each corner is tracked once. Thread-safe.
+struct CornerFlow {
+  cv::Point2f forward;   // where the corner went
+  cv::Point2f backward;  // where tracking it back from there ended
+  bool ok = false;       // both directions converged
+};
+
+class CornerFlows {
+ public:
+  bool find(cv::Point2f corner, CornerFlow& flow) const;
+  void insert(cv::Point2f corner, const CornerFlow& flow);
+
+ private:
+  static uint64_t key(cv::Point2f corner);
+  mutable std::mutex mutex_;
+  std::unordered_map<uint64_t, CornerFlow> flows_;
+};
+
+// The LK settings a flow depends on.
+struct LkParameters {
+  int window, levels, iterations;
+  double epsilon;
+  bool operator<(const LkParameters& o) const {
+    return std::tie(window, levels, iterations, epsilon) < std::tie(o.window, o.levels, o.iterations, o.epsilon);
+  }
+};
+
+class SharedFrame {
+ public:
+  // Makes this the data of frame `index` (throws OutOfRange outside the clip). Pyramids built for the
+  // previous frame keep their buffers.
+  void load(FrameProvider& frames, int index);
+  int index() const { return index_; }
+  const cv::Mat& bgr() const { return bgr_; }
+  const cv::Mat& grey() const { return grey_; }
+
+  // The LK pyramid (cv::buildOpticalFlowPyramid, with derivatives) for a window side (px) and level count,
+  // built on first use in this frame. These three are thread-safe.
+  const std::vector<cv::Mat>& pyramid(int window, int levels);
+  // The snake's edge map (compute_edge_tile) for a smoothing sigma (px) and full-strength contrast.
+  const TiledMap& edge_map(double sigma, double contrast);
+  // The corner-strength map (compute_corner_tile) for a block size, px.
+  const TiledMap& corner_map(int block_size);
+  // The corners already tracked from frame `from` into this one with these LK settings.
+  CornerFlows& flows_from(int from, const LkParameters& lk);
+
+ private:
+  struct Pyramid {
+    int index = -1;  // the frame it was built for
+    std::vector<cv::Mat> levels;
+  };
+  int index_ = -1;
+  cv::Mat bgr_, grey_;
+  std::mutex mutex_;
+  std::map<std::pair<int, int>, Pyramid> pyramids_;
+  std::map<std::pair<double, double>, std::unique_ptr<TiledMap>> edges_;
+  std::map<int, std::unique_ptr<TiledMap>> corners_;
+  std::map<std::pair<int, LkParameters>, std::unique_ptr<CornerFlows>> flows_;
+};
+
+// The two frames of a step, reused along a sweep: asking for a frame loads it into the slot not holding
+// the other frame of the step.
+class SharedFrames {
+ public:
+  explicit SharedFrames(FrameProvider& frames) : frames_(frames) {}
+  // The shared data of frame `index`, loaded if needed without evicting frame `keep`.
+  SharedFrame& get(int index, int keep = -1);
+
+ private:
+  FrameProvider& frames_;
+  SharedFrame slots_[2];
+};
+
+}  // namespace cmocap

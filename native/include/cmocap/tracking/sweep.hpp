@@ -1,0 +1,50 @@
+#pragma once
+// A sweep through a clip in one direction that tracks several contours ("legs") together, one frame at a
+// time: each frame's shared work (grey frame, pyramids, edge and corner maps) is done once for all of them,
+// then the contours' steps run in parallel (cv::parallel_for_, as many threads as cv::getNumThreads()).
+// Each contour's result is exactly what it would be tracked alone.
+
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "cmocap/tracking/contour_step.hpp"
+
+namespace cmocap {
+
+// One contour's part of a sweep: tracked from frame `first` to `last` (in the sweep's direction),
+// restarted from its anchors (first is one) wherever it passes them.
+struct Leg {
+  int first = 0, last = 0;
+  std::map<int, Points> anchors;
+  bool closed = true;
+  TrackSettings settings;
+};
+
+class Sweep {
+ public:
+  // direction +1 or -1; the sweep runs from the earliest `first` to the latest `last`. Legs are validated by
+  // the caller (frames in the clip, first in anchors, first..last in the direction).
+  Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs);
+
+  int frame() const { return frame_; }  // the frame reached so far
+  bool done() const { return frame_ == end_; }
+  // Moves every leg that runs through the next frame into it. Returns one result per leg (std::nullopt for
+  // the legs not in that frame): tracked, or the anchor itself (confidence 1) at an anchor.
+  std::vector<std::optional<TrackedFrame>> advance();
+  // Restarts leg `i` (which must be in the current frame) from `points` at the current frame.
+  void restart(size_t i, const Points& points);
+  const Points& points(size_t i) const { return runs_[i].current; }
+  bool in_frame(size_t i) const;  // leg i is at the current frame
+
+ private:
+  bool covers(const Leg& leg, int frame) const;  // first <= frame <= last in the direction
+
+  FrameProvider& frames_;
+  int dir_, frame_, end_;
+  std::vector<Leg> legs_;
+  std::vector<ContourRun> runs_;
+  SharedFrames shared_;
+};
+
+}  // namespace cmocap

@@ -1,0 +1,74 @@
+#include "cmocap/tracking/contour_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cmocap/contours/propagate.hpp"
+#include "cmocap/tracking/motion.hpp"
+
+namespace cmocap {
+
+namespace {
+
+// Mean edge strength under the points, [0, 1] (points outside the frame count as no edge).
+double edge_support(const TiledMap& edges, const Points& points) {
+  double sum = 0.0;
+  for (const auto& p : points) {
+    const long x = std::lround(p.x), y = std::lround(p.y);
+    if (x >= 0 && y >= 0 && x < edges.size().width && y < edges.size().height)
+      sum += edges.at(static_cast<int>(x), static_cast<int>(y), 0);
+  }
+  return sum / static_cast<double>(points.size());
+}
+
+}  // namespace
+
+void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
+  run.current = points;
+  run.before.clear();
+  run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
+  const int n = static_cast<int>(points.size());
+  if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
+}
+
+TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to) {
+  const TrackSettings& s = run.settings;
+  const Points& at_from = run.current;
+  const bool closed = run.closed;
+
+  // 1. Motion prediction (constant velocity when it is off or finds nothing to track).
+  Points guess = run.before.size() == at_from.size() ? extrapolate_contour(run.before, 0, at_from, 1, 2) : at_from;
+  double motion = 0.0, agreement = 1.0;
+  if (s.predict_motion) {
+    const MotionEstimate est = predict_motion(from, to, at_from, closed, s);
+    if (est.tracked > 0) {
+      guess = est.points;
+      motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);
+    }
+  }
+
+  // 2. Appearance refinement onto the object boundary (closed contours).
+  if (closed && s.segment) {
+    const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s);
+    agreement = r.ok ? r.agreement : 0.0;
+    if (r.ok) guess = r.points;
+  }
+
+  // 3. The snake, on the frame's shared edge map.
+  const SnakeSettings& snake = s.snake_settings;
+  const TiledMap& edges = to.edge_map(snake.edge_sigma, snake.edge_contrast);
+  if (s.snake) guess = relax_snake(guess, closed, edges, snake, run.snake);
+
+  TrackedFrame out;
+  out.frame = to.index();
+  out.points = guess;
+  const double support = edge_support(edges, guess);
+  const double c = closed && s.segment ? 0.35 * motion + 0.4 * agreement + 0.25 * support : 0.6 * motion + 0.4 * support;
+  out.confidence = std::clamp(s.predict_motion ? c : support, 0.0, 1.0);
+  out.outside = outside_image(guess, to.grey().size());
+  run.before = run.current;
+  run.current = guess;
+  return out;
+}
+
+}  // namespace cmocap

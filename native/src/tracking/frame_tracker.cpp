@@ -1,0 +1,155 @@
+#include "cmocap/tracking/frame_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/sweep.hpp"
+
+namespace cmocap {
+
+namespace {
+
+void check_frame(const FrameProvider& frames, int index, const std::string& what) {
+  if (index < 0 || index >= frames.frame_count())
+    throw OutOfRange(what + " frame " + std::to_string(index) + " is outside the clip's frames 0.." +
+                     std::to_string(frames.frame_count() - 1));
+}
+
+void check_contour(const FrameProvider& frames, const ContourTrack& c, const std::string& prefix) {
+  check_frame(frames, c.start, prefix + "start");
+  check_frame(frames, c.end, prefix + "end");
+  validate_contour(c.points, c.closed, (prefix + "contour").c_str());
+  const int dir = c.end >= c.start ? 1 : -1;
+  for (const auto& [frame, key] : c.keys) {
+    check_frame(frames, frame, prefix + "key");
+    if ((frame - c.start) * dir < 0 || (frame - c.end) * dir > 0)
+      throw InvalidArgument(prefix + "key frame " + std::to_string(frame) + " is outside the tracked range " +
+                            std::to_string(c.start) + ".." + std::to_string(c.end));
+    const std::string what = prefix + "key at frame " + std::to_string(frame);
+    validate_contour(key, c.closed, what.c_str());
+    if (key.size() != c.points.size())
+      throw InvalidArgument(what + " has " + std::to_string(key.size()) + " points, the start contour " +
+                            std::to_string(c.points.size()));
+  }
+}
+
+// A leg's results by frame, filled as its sweep passes.
+struct LegResults {
+  size_t contour;
+  int first, dir;
+  std::vector<TrackedFrame> frames;  // index |frame - first|; entry 0 unused
+  const TrackedFrame& at(int frame) const { return frames[static_cast<size_t>(std::abs(frame - first))]; }
+};
+
+void run_sweep(FrameProvider& frames, int dir, std::vector<Leg> legs, std::vector<LegResults*> results) {
+  if (legs.empty()) return;
+  for (size_t i = 0; i < legs.size(); ++i) results[i]->frames.resize(static_cast<size_t>(std::abs(legs[i].last - legs[i].first)) + 1);
+  Sweep sweep(frames, dir, std::move(legs));
+  while (!sweep.done()) {
+    std::vector<std::optional<TrackedFrame>> step = sweep.advance();
+    for (size_t i = 0; i < step.size(); ++i)
+      if (step[i]) {
+        LegResults& r = *results[i];
+        r.frames[static_cast<size_t>(std::abs(step[i]->frame - r.first))] = std::move(*step[i]);
+      }
+  }
+}
+
+}  // namespace
+
+FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vector<Contour> contours)
+    : start_(start), end_(end), count_(contours.size()) {
+  check_frame(frames, start, "start");
+  check_frame(frames, end, "end");
+  if (contours.empty()) throw InvalidArgument("frame tracker: no contours");
+  std::vector<Leg> legs;
+  for (size_t i = 0; i < contours.size(); ++i) {
+    validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
+    legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings});
+  }
+  sweep_ = std::make_unique<Sweep>(frames, end >= start ? 1 : -1, std::move(legs));
+}
+
+FrameTracker::~FrameTracker() = default;
+
+int FrameTracker::frame() const { return sweep_->frame(); }
+bool FrameTracker::done() const { return sweep_->done(); }
+
+std::vector<TrackedFrame> FrameTracker::advance() {
+  if (done())
+    throw OutOfRange("frame tracker: already at the end frame " + std::to_string(end_));
+  std::vector<std::optional<TrackedFrame>> step = sweep_->advance();
+  std::vector<TrackedFrame> out;
+  out.reserve(step.size());
+  for (auto& s : step) out.push_back(std::move(*s));
+  return out;
+}
+
+void FrameTracker::set_points(size_t i, const Points& points) {
+  if (i >= count_) throw OutOfRange("frame tracker: no contour " + std::to_string(i) + " (has " + std::to_string(count_) + ")");
+  sweep_->restart(i, points);
+}
+
+const Points& FrameTracker::points(size_t i) const {
+  if (i >= count_) throw OutOfRange("frame tracker: no contour " + std::to_string(i) + " (has " + std::to_string(count_) + ")");
+  return sweep_->points(i);
+}
+
+std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours) {
+  for (size_t k = 0; k < contours.size(); ++k)
+    check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
+
+  // Each contour: a leg forward from its start through every key to its end, and (with keys) a leg back from
+  // its last key to its start; frames between two keys blend the two. Legs of one direction share a sweep.
+  std::vector<LegResults> forward(contours.size()), backward(contours.size());
+  std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> sweeps;
+  std::vector<std::vector<int>> anchor_frames(contours.size());
+  for (size_t k = 0; k < contours.size(); ++k) {
+    const ContourTrack& c = contours[k];
+    const int dir = c.end >= c.start ? 1 : -1;
+    std::map<int, Points> anchors{{c.start, c.points}};
+    for (const auto& [frame, key] : c.keys)
+      if (frame != c.start) anchors.emplace(frame, key);
+    for (const auto& a : anchors) anchor_frames[k].push_back(a.first);
+    if (dir < 0) std::reverse(anchor_frames[k].begin(), anchor_frames[k].end());
+    forward[k] = {k, c.start, dir, {}};
+    sweeps[dir].first.push_back({c.start, c.end, anchors, c.closed, c.settings});
+    sweeps[dir].second.push_back(&forward[k]);
+    if (anchor_frames[k].size() > 1) {
+      const int last_key = anchor_frames[k].back();
+      backward[k] = {k, last_key, -dir, {}};
+      sweeps[-dir].first.push_back({last_key, c.start, anchors, c.closed, c.settings});
+      sweeps[-dir].second.push_back(&backward[k]);
+    }
+  }
+  for (auto& [dir, sweep] : sweeps) run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second));
+
+  std::vector<std::vector<TrackedFrame>> out(contours.size());
+  const cv::Size size = frames.frame_size();
+  for (size_t k = 0; k < contours.size(); ++k) {
+    const ContourTrack& c = contours[k];
+    const int dir = c.end >= c.start ? 1 : -1;
+    const std::vector<int>& anchors = anchor_frames[k];
+    out[k].push_back({c.start, c.points, 1.0, outside_image(c.points, size)});
+    size_t next = 1;  // the first anchor after the frame
+    for (int f = c.start + dir; f != c.end + dir; f += dir) {
+      while (next < anchors.size() && (anchors[next] - f) * dir < 0) ++next;
+      TrackedFrame t = forward[k].at(f);
+      if (next < anchors.size() && anchors[next] != f) {
+        // Between two keys: blend with the contour tracked back from the later key, by closeness in time.
+        const int a = anchors[next - 1], b = anchors[next];
+        const TrackedFrame& g = backward[k].at(f);
+        const double w = std::abs(f - a) / static_cast<double>(std::abs(b - a));  // weight of the later key
+        for (size_t p = 0; p < t.points.size(); ++p) t.points[p] = (1.0 - w) * t.points[p] + w * g.points[p];
+        t.confidence = (1.0 - w) * t.confidence + w * g.confidence;
+        t.outside = outside_image(t.points, size);
+      }
+      out[k].push_back(std::move(t));
+    }
+  }
+  return out;
+}
+
+}  // namespace cmocap

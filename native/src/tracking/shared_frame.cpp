@@ -1,0 +1,91 @@
+#include "cmocap/tracking/shared_frame.hpp"
+
+#include <cmath>
+#include <opencv2/video/tracking.hpp>
+
+#include "cmocap/tracking/corners.hpp"
+#include "cmocap/tracking/edge_forces.hpp"
+
+namespace cmocap {
+
+namespace {
+// Tile sides, px: corner maps cover a contour's whole inside, edge maps only the pixels near its points.
+constexpr int kCornerTile = 64;
+}  // namespace
+
+void SharedFrame::load(FrameProvider& frames, int index) {
+  check_frame_index(index, frames.frame_count());
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // Read-only views of the provider's images: no copies (the reference counts keep them alive).
+  bgr_ = frames.frame(index);
+  grey_ = frames.grey(index);
+  index_ = index;
+  edges_.clear();
+  corners_.clear();
+  flows_.clear();
+}
+
+const std::vector<cv::Mat>& SharedFrame::pyramid(int window, int levels) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  Pyramid& p = pyramids_[{window, levels}];
+  if (p.index != index_) {
+    cv::buildOpticalFlowPyramid(grey_, p.levels, cv::Size(window, window), levels);
+    p.index = index_;
+  }
+  return p.levels;
+}
+
+const TiledMap& SharedFrame::edge_map(double sigma, double contrast) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_ptr<TiledMap>& map = edges_[{sigma, contrast}];
+  if (!map)
+    map = std::make_unique<TiledMap>(grey_, 3, edge_map_margin(sigma), [sigma, contrast](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
+      compute_edge_tile(padded, inner, sigma, contrast, out);
+    });
+  return *map;
+}
+
+const TiledMap& SharedFrame::corner_map(int block_size) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_ptr<TiledMap>& map = corners_[block_size];
+  if (!map)
+    map = std::make_unique<TiledMap>(grey_, 1, corner_map_margin(block_size), [block_size](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
+      compute_corner_tile(padded, inner, block_size, out);
+    }, kCornerTile);
+  return *map;
+}
+
+CornerFlows& SharedFrame::flows_from(int from, const LkParameters& lk) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_ptr<CornerFlows>& flows = flows_[{from, lk}];
+  if (!flows) flows = std::make_unique<CornerFlows>();
+  return *flows;
+}
+
+uint64_t CornerFlows::key(cv::Point2f corner) {
+  const auto x = static_cast<uint32_t>(std::lround(corner.x)), y = static_cast<uint32_t>(std::lround(corner.y));
+  return (static_cast<uint64_t>(x) << 32) | y;
+}
+
+bool CornerFlows::find(cv::Point2f corner, CornerFlow& flow) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto found = flows_.find(key(corner));
+  if (found == flows_.end()) return false;
+  flow = found->second;
+  return true;
+}
+
+void CornerFlows::insert(cv::Point2f corner, const CornerFlow& flow) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  flows_.emplace(key(corner), flow);
+}
+
+SharedFrame& SharedFrames::get(int index, int keep) {
+  for (SharedFrame& s : slots_)
+    if (s.index() == index) return s;
+  SharedFrame& slot = slots_[0].index() == keep && keep >= 0 ? slots_[1] : slots_[0];
+  slot.load(frames_, index);
+  return slot;
+}
+
+}  // namespace cmocap

@@ -1,0 +1,70 @@
+#include "cmocap/tracking/tiled_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+
+namespace cmocap {
+
+TiledMap::TiledMap(cv::Mat grey, int channels, int margin, Compute compute, int tile)
+    : grey_(std::move(grey)),
+      channels_(channels),
+      margin_(margin),
+      tile_(std::max(1, tile)),
+      tiles_x_((grey_.cols + tile_ - 1) / tile_),
+      tiles_y_((grey_.rows + tile_ - 1) / tile_),
+      compute_(std::move(compute)),
+      tiles_(static_cast<size_t>(tiles_x_) * static_cast<size_t>(tiles_y_)),
+      once_(new std::once_flag[tiles_.size()]) {}
+
+const cv::Mat& TiledMap::tile(int tx, int ty) const {
+  const size_t k = static_cast<size_t>(ty) * static_cast<size_t>(tiles_x_) + static_cast<size_t>(tx);
+  std::call_once(once_[k], [&] {
+    const cv::Rect frame(0, 0, grey_.cols, grey_.rows);
+    const cv::Rect inner = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & frame;
+    const cv::Rect padded = cv::Rect(inner.x - margin_, inner.y - margin_, inner.width + 2 * margin_,
+                                     inner.height + 2 * margin_) & frame;
+    // The padded cut is its own image (no pixels beyond it are read), so a tile is the same whatever else the
+    // frame holds, and at the frame's border the filters see the border exactly as on the whole frame.
+    cv::Mat cut = grey_(padded).clone();
+    cv::Mat out;
+    compute_(cut, inner - padded.tl(), out);
+    CV_Assert(out.size() == inner.size() && out.type() == CV_32FC(channels_));
+    tiles_[k] = out;
+  });
+  return tiles_[k];
+}
+
+float TiledMap::at(int x, int y, int c) const {
+  const cv::Mat& t = tile(x / tile_, y / tile_);
+  return t.ptr<float>(y % tile_)[(x % tile_) * channels_ + c];
+}
+
+float TiledMap::bilinear(double x, double y, int c) const {
+  const double cx = std::clamp(x, 0.0, grey_.cols - 1.0), cy = std::clamp(y, 0.0, grey_.rows - 1.0);
+  const int x0 = static_cast<int>(cx), y0 = static_cast<int>(cy);
+  const int x1 = std::min(x0 + 1, grey_.cols - 1), y1 = std::min(y0 + 1, grey_.rows - 1);
+  const double ax = cx - x0, ay = cy - y0;
+  const double top = (1 - ax) * at(x0, y0, c) + ax * at(x1, y0, c);
+  const double bottom = (1 - ax) * at(x0, y1, c) + ax * at(x1, y1, c);
+  return static_cast<float>((1 - ay) * top + ay * bottom);
+}
+
+void TiledMap::copy(cv::Rect box, int c, cv::Mat& out) const {
+  out.create(box.size(), CV_32F);
+  for (int ty = box.y / tile_; ty <= (box.br().y - 1) / tile_; ++ty)
+    for (int tx = box.x / tile_; tx <= (box.br().x - 1) / tile_; ++tx) {
+      const cv::Rect inner = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & box;
+      const cv::Mat& t = tile(tx, ty);
+      cv::Mat part = t(inner - cv::Point(tx * tile_, ty * tile_));
+      cv::Mat dst = out(inner - box.tl());
+      const int from_to[] = {c, 0};
+      cv::mixChannels(&part, 1, &dst, 1, from_to, 1);
+    }
+}
+
+int TiledMap::computed_tiles() const {
+  return static_cast<int>(std::count_if(tiles_.begin(), tiles_.end(), [](const cv::Mat& t) { return !t.empty(); }));
+}
+
+}  // namespace cmocap

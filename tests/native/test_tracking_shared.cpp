@@ -1,0 +1,200 @@
+// Tracking several contours together shares per-frame work: the shared pieces (tiled edge and corner maps,
+// corner selection) equal their whole-frame counterparts, and every contour tracked with others, in
+// parallel or not, one frame at a time or as a range, gets exactly the result it gets alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/corners.hpp"
+#include "cmocap/tracking/edge_forces.hpp"
+#include "cmocap/tracking/frame_tracker.hpp"
+#include "cmocap/tracking/shared_frame.hpp"
+#include "tracking_scenes.hpp"
+
+using cmocap::Points;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A textured square and a textured disc moving their own ways over a textured background.
+std::vector<cv::Mat> two_objects(int count) {
+  const cv::Size size(240, 200);
+  const cv::Mat background = tracking_scenes::texture(size, {150, 140, 60}, 50.0, 3);
+  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 4);
+  const cv::Mat fur = tracking_scenes::texture(size, {200, 60, 90}, 60.0, 5);
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t < count; ++t) {
+    cv::Mat f = background.clone();
+    const cv::Rect square(30 + 2 * t, 40 + t, 60, 60);
+    skin(cv::Rect(30, 40, 60, 60)).copyTo(f(square));
+    cv::Mat mask = cv::Mat::zeros(size, CV_8U);
+    cv::circle(mask, cv::Point(160 - t, 120 + t), 35, 255, cv::FILLED);
+    cv::Mat shifted;
+    const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, -t, 0, 1, t);
+    cv::warpAffine(fur, shifted, m, size, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    shifted.copyTo(f, mask);
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+Points circle(double cx, double cy, double r, int n) {
+  Points p;
+  for (int i = 0; i < n; ++i) p.emplace_back(cx + r * std::cos(2 * kPi * i / n), cy + r * std::sin(2 * kPi * i / n));
+  return p;
+}
+
+Points square(int t, int n) {
+  const double x = 30 + 2 * t, y = 40 + t;
+  return cmocap::resample_by_arc_length({{x, y}, {x + 59, y}, {x + 59, y + 59}, {x, y + 59}}, true, n);
+}
+
+void expect_same(const std::vector<cmocap::TrackedFrame>& a, const std::vector<cmocap::TrackedFrame>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t f = 0; f < a.size(); ++f) {
+    EXPECT_EQ(a[f].frame, b[f].frame);
+    EXPECT_EQ(a[f].confidence, b[f].confidence) << "frame " << a[f].frame;
+    EXPECT_EQ(a[f].outside, b[f].outside);
+    ASSERT_EQ(a[f].points.size(), b[f].points.size());
+    for (size_t i = 0; i < a[f].points.size(); ++i) {
+      EXPECT_EQ(a[f].points[i].x, b[f].points[i].x) << "frame " << a[f].frame << " point " << i;
+      EXPECT_EQ(a[f].points[i].y, b[f].points[i].y) << "frame " << a[f].frame << " point " << i;
+    }
+  }
+}
+
+// Three contours with their own ranges, keys and settings: the square with a key, the disc backward,
+// an open contour along the square's top edge without segmentation.
+std::vector<cmocap::ContourTrack> three_contours() {
+  cmocap::ContourTrack sq{0, 7, square(0, 24), {{4, square(4, 24)}}, true, {}};
+  cmocap::ContourTrack disc{7, 1, circle(153, 127, 35, 30), {}, true, {}};
+  disc.settings.lk_window = 15;
+  cmocap::ContourTrack edge{1, 7, cmocap::resample_by_arc_length({{40, 41}, {80, 41}}, false, 12), {}, false, {}};
+  edge.settings.snake_settings.iterations = 5;
+  return {sq, disc, edge};
+}
+
+}  // namespace
+
+TEST(TrackingShared, TiledEdgeMapEqualsTheWholeFrameComputation) {
+  cv::Mat grey;
+  cv::cvtColor(two_objects(1)[0], grey, cv::COLOR_BGR2GRAY);
+  const cv::Mat strength = cmocap::edge_strength(grey, 1.5, 40.0);
+  const cmocap::ForceField field = cmocap::gradient_field(strength, {});
+  const cmocap::TiledMap map(grey, 3, cmocap::edge_map_margin(1.5), [](const cv::Mat& p, cv::Rect r, cv::Mat& out) {
+    cmocap::compute_edge_tile(p, r, 1.5, 40.0, out);
+  });
+  for (int y = 0; y < grey.rows; y += 3)
+    for (int x = 0; x < grey.cols; x += 3) {  // every tile, frame borders and tile seams included
+      ASSERT_NEAR(map.at(x, y, 0), strength.at<float>(y, x), 1e-5f) << x << "," << y;
+      ASSERT_NEAR(map.at(x, y, 1), field.fx.at<float>(y, x), 1e-5f) << x << "," << y;
+      ASSERT_NEAR(map.at(x, y, 2), field.fy.at<float>(y, x), 1e-5f) << x << "," << y;
+    }
+  // Bilinear sampling between pixel centres, across a tile seam.
+  const double x = 31.25, y = 40.5;
+  const double expect = 0.5 * (0.75 * strength.at<float>(40, 31) + 0.25 * strength.at<float>(40, 32)) +
+                        0.5 * (0.75 * strength.at<float>(41, 31) + 0.25 * strength.at<float>(41, 32));
+  EXPECT_NEAR(map.bilinear(x, y, 0), expect, 1e-5);
+}
+
+TEST(TrackingShared, CornerSelectionEqualsGoodFeaturesToTrackAndTilesAreOnlyComputedWhereAsked) {
+  cv::Mat grey;
+  cv::cvtColor(two_objects(1)[0], grey, cv::COLOR_BGR2GRAY);
+  cv::Mat mask = cv::Mat::zeros(grey.size(), CV_8U);
+  cv::circle(mask, cv::Point(120, 100), 70, 255, cv::FILLED);  // well inside: no border effects
+  std::vector<cv::Point2f> expected;
+  cv::goodFeaturesToTrack(grey, expected, 150, 0.005, 4.0, mask, 5);
+  const cmocap::TiledMap map(grey, 1, cmocap::corner_map_margin(5), [](const cv::Mat& p, cv::Rect r, cv::Mat& out) {
+    cmocap::compute_corner_tile(p, r, 5, out);
+  }, 64);
+  const cv::Rect box(40, 20, 161, 161);
+  const std::vector<cv::Point2f> got = cmocap::select_corners(map, box, mask(box), 150, 0.005, 4.0);
+  ASSERT_EQ(got.size(), expected.size());
+  EXPECT_EQ(got.size(), 150u);
+  for (size_t k = 0; k < got.size(); ++k) EXPECT_EQ(got[k], expected[k]) << k;
+  EXPECT_LE(map.computed_tiles(), 16);  // the box's tiles, not the frame's 4 x 4 = 16 at most anyway
+  EXPECT_GE(map.computed_tiles(), 9);
+}
+
+TEST(TrackingShared, ContoursTrackedTogetherGetExactlyTheirResultsAlone) {
+  cmocap::InMemoryFrames frames(two_objects(8));
+  const std::vector<cmocap::ContourTrack> contours = three_contours();
+  const int threads = cv::getNumThreads();
+  for (int n : {1, 2}) {
+    cv::setNumThreads(n);
+    const auto together = cmocap::track_contours(frames, contours);
+    ASSERT_EQ(together.size(), 3u);
+    for (size_t k = 0; k < contours.size(); ++k) {
+      const cmocap::ContourTrack& c = contours[k];
+      SCOPED_TRACE("contour " + std::to_string(k) + ", threads " + std::to_string(n));
+      expect_same(together[k], cmocap::track_range(frames, c.start, c.end, c.points, c.keys, c.closed, c.settings));
+    }
+  }
+  cv::setNumThreads(threads);
+  // And they actually track: the square ends on its true outline.
+  const auto square_track = cmocap::track_contours(frames, {contours[0]})[0];
+  const Points truth = square(7, 24);
+  for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT(glm::distance(square_track.back().points[i], truth[i]), 2.0);
+}
+
+TEST(TrackingShared, FrameTrackerAdvancesAsTrackRangeAndRestartsFromCorrections) {
+  cmocap::InMemoryFrames frames(two_objects(8));
+  cmocap::TrackSettings fast;
+  fast.segment = false;
+  const std::vector<cmocap::FrameTracker::Contour> contours{{square(0, 20), true, {}}, {circle(160, 120, 35, 24), true, fast}};
+  cmocap::FrameTracker tracker(frames, 0, 6, contours);
+  EXPECT_EQ(tracker.frame(), 0);
+  EXPECT_EQ(tracker.size(), 2u);
+  std::vector<std::vector<cmocap::TrackedFrame>> got(2);
+  for (size_t k = 0; k < 2; ++k) got[k].push_back({0, contours[k].points, 1.0, std::vector<bool>(contours[k].points.size())});
+  while (!tracker.done()) {
+    const auto step = tracker.advance();
+    ASSERT_EQ(step.size(), 2u);
+    for (size_t k = 0; k < 2; ++k) {
+      EXPECT_EQ(step[k].frame, tracker.frame());
+      got[k].push_back(step[k]);
+    }
+  }
+  EXPECT_EQ(tracker.frame(), 6);
+  EXPECT_THROW(tracker.advance(), cmocap::OutOfRange);
+  for (size_t k = 0; k < 2; ++k)
+    expect_same(got[k], cmocap::track_range(frames, 0, 6, contours[k].points, {}, true, contours[k].settings));
+
+  // A correction at frame 3 is tracking restarted there.
+  cmocap::FrameTracker corrected(frames, 0, 6, contours);
+  for (int f = 0; f < 3; ++f) corrected.advance();
+  corrected.set_points(0, square(3, 20));
+  EXPECT_EQ(corrected.points(0), square(3, 20));
+  std::vector<cmocap::TrackedFrame> rest;
+  while (!corrected.done()) rest.push_back(corrected.advance()[0]);
+  auto expected = cmocap::track_range(frames, 3, 6, square(3, 20), {}, true, {});
+  expected.erase(expected.begin());
+  expect_same(rest, expected);
+}
+
+TEST(TrackingShared, BadInputRaisesBeforeAnyWork) {
+  cmocap::InMemoryFrames frames(two_objects(3));
+  EXPECT_THROW(cmocap::FrameTracker(frames, 0, 3, {{square(0, 8), true, {}}}), cmocap::OutOfRange);
+  EXPECT_THROW(cmocap::FrameTracker(frames, 0, 2, {}), cmocap::InvalidArgument);
+  EXPECT_THROW(cmocap::FrameTracker(frames, 0, 2, {{{{1.0, 2.0}, {3.0, 4.0}}, true, {}}}), cmocap::InvalidArgument);
+  Points nan = square(0, 8);
+  nan[3].x = std::nan("");
+  EXPECT_THROW(cmocap::FrameTracker(frames, 0, 2, {{nan, true, {}}}), cmocap::InvalidArgument);
+  cmocap::FrameTracker tracker(frames, 2, 0, {{square(2, 8), true, {}}});
+  EXPECT_THROW(tracker.set_points(1, square(2, 8)), cmocap::OutOfRange);
+  EXPECT_THROW(tracker.set_points(0, square(2, 9)), cmocap::InvalidArgument);
+  EXPECT_THROW(tracker.points(3), cmocap::OutOfRange);
+  EXPECT_EQ(tracker.points(0), square(2, 8));  // unchanged by the refused corrections
+
+  std::vector<cmocap::ContourTrack> contours = three_contours();
+  contours[2].keys[9] = contours[2].points;  // outside the clip
+  EXPECT_THROW(cmocap::track_contours(frames, contours), cmocap::OutOfRange);
+  contours = {cmocap::ContourTrack{0, 2, square(0, 8), {{1, square(1, 9)}}, true, {}}};
+  EXPECT_THROW(cmocap::track_contours(frames, contours), cmocap::InvalidArgument);
+  EXPECT_TRUE(cmocap::track_contours(frames, {}).empty());
+}
