@@ -1,5 +1,5 @@
 # Type stubs for the cmocap extension module. Each area keeps its part in its own headed block.
-from typing import Literal, Optional, Sequence, Tuple, Union, overload
+from typing import List, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -319,6 +319,8 @@ class TrackSettings:
     predict_motion: bool         # default True
     lk_window: int               # px, default 21
     lk_levels: int               # default 3
+    lk_iterations: int           # per pyramid level at most, default 30
+    lk_epsilon: float            # px, default 0.01
     max_corners: int             # default 400
     fb_threshold: float          # px, default 1.0
     ransac_threshold: float      # px, default 2.0
@@ -353,3 +355,29 @@ def track_contour(frames: Frames, start_frame: int, points: Points, end_frame: i
 def track_step(frames: Frames, from_frame: int, to_frame: int, points: Points, previous: Optional[Points] = None,
                closed: bool = True, settings: Optional[TrackSettings] = None
                ) -> Tuple[npt.NDArray[np.float64], float, npt.NDArray[np.bool_]]: ...
+
+TrackResult = Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.bool_]]  # as track_contour
+FrameResult = Tuple[npt.NDArray[np.float64], float, npt.NDArray[np.bool_]]                 # as track_step
+
+
+# Several contours together, per-frame work shared, contours in parallel. Each dict: {"points", "start_frame",
+# "end_frame", optional "keys", "closed", "settings"}; result k == track_contour of contour k alone.
+def track_contours(frames: Frames, contours: Sequence[dict]) -> List[TrackResult]: ...
+
+
+class FrameTracker:
+    """Interactive tracking of several contours, one frame per advance(). Contour dicts: {"points" (N, 2) at
+    start_frame, optional "closed" (default True), "settings"}."""
+    def __init__(self, frames: Frames, start_frame: int, end_frame: int, contours: Sequence[dict]) -> None: ...
+    start_frame: int
+    end_frame: int
+    frame: int                   # where the contours are: start_frame, then each frame advanced to
+    done: bool                   # frame == end_frame
+    def __len__(self) -> int: ...
+    def advance(self) -> List[FrameResult]: ...            # IndexError when done; releases the GIL
+    def set_points(self, index: int, points: Points) -> None: ...  # a correction at the current frame
+    def points(self, index: int) -> npt.NDArray[np.float64]: ...
+
+
+def set_num_threads(count: int) -> None: ...  # OpenCV's (and the tracker's) threads, process-wide; <0: default
+def get_num_threads() -> int: ...

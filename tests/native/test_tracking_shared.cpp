@@ -109,7 +109,7 @@ TEST(TrackingShared, CornerSelectionEqualsGoodFeaturesToTrackAndTilesAreOnlyComp
   cv::circle(mask, cv::Point(120, 100), 70, 255, cv::FILLED);  // well inside: no border effects
   std::vector<cv::Point2f> expected;
   cv::goodFeaturesToTrack(grey, expected, 150, 0.005, 4.0, mask, 5);
-  const cmocap::TiledMap map(grey, 1, cmocap::corner_map_margin(5), [](const cv::Mat& p, cv::Rect r, cv::Mat& out) {
+  const cmocap::TiledMap map(grey, 2, cmocap::corner_map_margin(5), [](const cv::Mat& p, cv::Rect r, cv::Mat& out) {
     cmocap::compute_corner_tile(p, r, 5, out);
   }, 64);
   const cv::Rect box(40, 20, 161, 161);

@@ -3,11 +3,16 @@
 OpenCV decoding the same frames from an H.264 file (made here with ffmpeg), and with scikit-image's
 active_contour on the same contour and frame. Also how the cost grows with points and resolution.
 
-    /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 12]
+    /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 24] [--no-alone]
+
+The 10 contours are tracked together with cmocap.track_contours (per-frame work shared), on 1 and on 2
+threads; decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
+the slow reference of one track_contour call per contour.
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """
 import argparse
+import os
 import pathlib
 import subprocess
 import sys
@@ -68,32 +73,53 @@ def contours(outline, count, points):
     return [centre + (base - centre) * (0.6 + 0.4 * k / max(count - 1, 1)) for k in range(count)]
 
 
-def track_seconds_per_frame(provider, starts, settings, frames):
+def track_seconds_per_frame(provider, starts, settings, frames, together=True):
     t0 = time.perf_counter()
-    for p in starts:
-        cmocap.track_contour(provider, 0, p, frames - 1, settings=settings)
+    if together:
+        cmocap.track_contours(provider, [dict(points=p, start_frame=0, end_frame=frames - 1, settings=settings)
+                                         for p in starts])
+    else:
+        for p in starts:
+            cmocap.track_contour(provider, 0, p, frames - 1, settings=settings)
     return (time.perf_counter() - t0) / (frames - 1)
+
+
+def use_cores(count):
+    """Limits this process (FFmpeg's decoder threads included) to `count` cores and OpenCV to as many threads."""
+    os.sched_setaffinity(0, set(sorted(os.sched_getaffinity(0))[:count]))
+    cmocap.set_num_threads(count)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--frames", type=int, default=12)
+    ap.add_argument("--frames", type=int, default=24)
+    ap.add_argument("--no-alone", action="store_true", help="skip tracking each contour with its own call")
     args = ap.parse_args()
     fast = cmocap.TrackSettings()
     fast.segment = False  # motion prediction + snake only (open contours always run this way)
     default = cmocap.TrackSettings()
+    modes = (("default (segment)", default), ("fast (no segment)", fast))
 
     frames, outline = source_frames(args.frames, (1920, 1080))
-    with tempfile.TemporaryDirectory() as tmp:
-        decode, decoded = decode_seconds_per_frame(frames, tmp)
     provider = cmocap.InMemoryFrames(frames)
     starts = contours(outline, 10, 50)
-    print(f"1920x1080, {args.frames} frames (decoded {decoded}): H.264 decode {1e3 * decode:.1f} ms/frame")
+    cores = len(os.sched_getaffinity(0))
+    print(f"1920x1080, {args.frames} frames, 10 contours x 50 points, ms per frame (ratio to decoding)")
     results = {}
-    for name, s in (("default (segment)", default), ("fast (no segment)", fast)):
-        t = track_seconds_per_frame(provider, starts, s, args.frames)
-        results[name] = t
-        print(f"  track 10 x 50 pts, {name:18s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+    with tempfile.TemporaryDirectory() as tmp:
+        for threads in sorted({1, min(2, cores)}):
+            use_cores(threads)
+            decode, decoded = decode_seconds_per_frame(frames, tmp)
+            print(f" {threads} thread(s): H.264 decode {1e3 * decode:.1f} ms/frame ({decoded} frames)")
+            for name, s in modes:
+                t = track_seconds_per_frame(provider, starts, s, args.frames)
+                results[(name, threads)] = t
+                print(f"  track_contours, {name:18s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+            if threads == 1 and not args.no_alone:
+                for name, s in modes:
+                    t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)
+                    print(f"  10 x track_contour, {name:14s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+    use_cores(1)
 
     from skimage.segmentation import active_contour
     grey = cv2.cvtColor(frames[1], cv2.COLOR_BGR2GRAY).astype(float) / 255.0
@@ -103,19 +129,21 @@ def main():
     for _ in range(reps):
         active_contour(cv2.GaussianBlur(grey, (0, 0), 1.5), snake0, alpha=0.015, beta=10, gamma=0.001)
     sk = (time.perf_counter() - t0) / reps
-    for name, t in results.items():
-        print(f"  skimage active_contour {1e3 * sk:.1f} ms per contour-frame; cmocap {name}: "
-              f"{1e3 * t / 10:.2f} ms per contour-frame -> {sk / (t / 10):.0f}x faster")
+    print(f"skimage active_contour (1 thread): {1e3 * sk:.1f} ms per contour-frame")
+    for (name, threads), t in results.items():
+        print(f"  cmocap {name}, {threads} thread(s): {1e3 * t / 10:.2f} ms per contour-frame -> "
+              f"{sk / (t / 10):.0f}x faster")
 
-    print("scaling (one contour, fast / default settings, ms per frame):")
-    for size in ((854, 480), (1920, 1080)):
-        fr, ol = source_frames(6, size)
+    print("scaling (1 thread; one contour, fast / default settings; and 10 contours fast; ms per frame):")
+    for size in ((854, 480), (1920, 1080), (3840, 2160)):
+        fr, ol = source_frames(8, size)
         prov = cmocap.InMemoryFrames(fr)
         for pts in (25, 50, 100, 200):
             start = contours(ol, 1, pts)
-            tf = track_seconds_per_frame(prov, start, fast, 6)
-            td = track_seconds_per_frame(prov, start, default, 6)
-            print(f"  {size[0]}x{size[1]} {pts:4d} points: {1e3 * tf:6.1f} / {1e3 * td:6.1f}")
+            tf = track_seconds_per_frame(prov, start, fast, 8)
+            td = track_seconds_per_frame(prov, start, default, 8)
+            t10 = track_seconds_per_frame(prov, contours(ol, 10, pts), fast, 8)
+            print(f"  {size[0]}x{size[1]} {pts:4d} points: {1e3 * tf:6.1f} / {1e3 * td:6.1f}; 10 contours {1e3 * t10:6.1f}")
     return 0
 
 

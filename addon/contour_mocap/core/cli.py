@@ -90,7 +90,8 @@ def _tracker_settings(cmocap, settings, where):
     return result
 
 
-def _track_one(cmocap, frames, contour, start, end):
+def _track_job(cmocap, frames, contour, start, end):
+    """The track_contours entry of one contour (checked here so the error names the contour)."""
     where = f"contour {contour.name!r}"
     start = min(contour.keys) if start is None else start
     end = len(frames) - 1 if end is None else end
@@ -102,13 +103,17 @@ def _track_one(cmocap, frames, contour, start, end):
         raise CliError(f"{where}: no key or tracked contour at the start frame {start}")
     low, high = min(start, end), max(start, end)
     keys = {f: p for f, p in contour.keys.items() if low <= f <= high and f != start}
-    result = cmocap.track_contour(frames, start, points, end, keys=keys or None, closed=contour.closed,
-                                  settings=_tracker_settings(cmocap, contour.settings, where))
+    return dict(points=points, start_frame=start, end_frame=end, keys=keys, closed=contour.closed,
+                settings=_tracker_settings(cmocap, contour.settings, where))
+
+
+def _store(contour, job, result):
     tracked, confidence, outside = result[0], result[1], result[2]
+    start, end = job["start_frame"], job["end_frame"]
     step = 1 if end >= start else -1
     order = range(start, end + step, step)
     if len(tracked) != len(order) or len(confidence) != len(order):
-        raise CliError(f"{where}: the tracker returned {len(tracked)} frames for a range of {len(order)}")
+        raise CliError(f"contour {contour.name!r}: the tracker returned {len(tracked)} frames for a range of {len(order)}")
     for i, frame in enumerate(order):
         flags = tuple(int(j) for j in outside[i].nonzero()[0])
         contour.tracked[frame] = contour_file.TrackedFrame(tracked[i], float(confidence[i]), flags)
@@ -132,8 +137,19 @@ def run_track(args, cmocap):
             raise CliError(f"{args.contours} has no contour named {', '.join(missing)}")
         chosen = [c for c in shot.contours if c.name in args.contour]
     frames = _open_frames(cmocap, _video_path(args, shot), args.cache_mb)
-    for contour in chosen:
-        count = _track_one(cmocap, frames, contour, args.start, args.end)
+    # All contours in one call: each frame is decoded and prepared once for all of them.
+    jobs = [_track_job(cmocap, frames, contour, args.start, args.end) for contour in chosen]
+    try:
+        results = cmocap.track_contours(frames, jobs)
+    except (ValueError, IndexError) as error:
+        # The tracker names a contour by its place in the list ("contour 2: ..."): name it as the file does.
+        message = str(error)
+        for k, contour in enumerate(chosen):
+            if len(chosen) > 1 and message.startswith(f"contour {k}: "):
+                message = f"contour {contour.name!r}: " + message[len(f"contour {k}: "):]
+        raise type(error)(message) from None
+    for contour, job, result in zip(chosen, jobs, results):
+        count = _store(contour, job, result)
         print(f"{contour.name}: tracked {count} frames", file=sys.stderr)
     if shot.video is None and args.video:
         shot.video = args.video

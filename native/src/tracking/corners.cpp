@@ -6,44 +6,54 @@
 
 namespace cmocap {
 
-int corner_map_margin(int block_size) { return block_size / 2 + 2; }  // the block and the 3x3 Sobel
+// The block, the 3x3 Sobel and the 3x3 neighbourhood of the local maxima.
+int corner_map_margin(int block_size) { return block_size / 2 + 3; }
 
 void compute_corner_tile(const cv::Mat& padded, cv::Rect inner, int block_size, cv::Mat& out) {
-  cv::Mat eig;
+  cv::Mat eig, dilated, flags;
   cv::cornerMinEigenVal(padded, eig, block_size, 3);
-  eig(inner).copyTo(out);
+  cv::dilate(eig, dilated, cv::Mat());
+  cv::compare(eig, dilated, flags, cv::CMP_GE);  // 255 where no neighbour is stronger
+  cv::Mat flag_values;
+  flags(inner).convertTo(flag_values, CV_32F, 1.0 / 255.0);
+  const cv::Mat planes[] = {eig(inner), flag_values};
+  cv::merge(planes, 2, out);
 }
 
 std::vector<cv::Point2f> select_corners(const TiledMap& strength, cv::Rect roi, const cv::Mat& mask, int max_corners,
                                         double quality, double min_distance) {
   std::vector<cv::Point2f> corners;
   if (roi.width < 3 || roi.height < 3 || max_corners <= 0) return corners;
-  // Scratch images kept per thread and only ever grown: fresh multi-megabyte buffers per contour and frame
-  // cost more in page faults than the work done in them.
-  thread_local cv::Mat eig_buffer, dilated_buffer;
-  for (cv::Mat* b : {&eig_buffer, &dilated_buffer})
-    if (b->rows < roi.height || b->cols < roi.width)
-      b->create(std::max(b->rows, roi.height), std::max(b->cols, roi.width), CV_32F);
-  cv::Mat eig = eig_buffer(cv::Rect(0, 0, roi.width, roi.height));
-  cv::Mat dilated = dilated_buffer(cv::Rect(0, 0, roi.width, roi.height));
-  strength.copy(roi, 0, eig);
-  double best = 0.0;
-  cv::minMaxLoc(eig, nullptr, &best, nullptr, nullptr, mask);
-  cv::threshold(eig, eig, best * quality, 0, cv::THRESH_TOZERO);
-  cv::dilate(eig, dilated, cv::Mat());
+  // The strongest corner under the mask sets the quality threshold (as cv::goodFeaturesToTrack does).
+  float best = 0.0f;
+  strength.for_each_tile(roi, [&](const cv::Mat& values, cv::Rect part) {
+    for (int y = 0; y < part.height; ++y) {
+      const float* v = values.ptr<float>(y);
+      const uchar* m = mask.ptr<uchar>(part.y - roi.y + y) + (part.x - roi.x);
+      for (int x = 0; x < part.width; ++x)
+        if (m[x]) best = std::max(best, v[2 * x]);
+    }
+  });
+  const double threshold = best * quality;
 
+  // Candidates: the map's local maxima above the threshold, off the box's outermost pixels. (A pixel above
+  // the threshold is a local maximum of the thresholded map exactly when it is one of the map, so the
+  // frame's shared flags serve every contour.)
   struct Candidate {
     float value;
     int x, y;
   };
   std::vector<Candidate> candidates;
-  for (int y = 1; y < roi.height - 1; ++y) {
-    const float* e = eig.ptr<float>(y);
-    const float* d = dilated.ptr<float>(y);
-    const uchar* m = mask.ptr<uchar>(y);
-    for (int x = 1; x < roi.width - 1; ++x)
-      if (e[x] != 0.0f && e[x] == d[x] && m[x]) candidates.push_back({e[x], x, y});
-  }
+  const cv::Rect interior(roi.x + 1, roi.y + 1, roi.width - 2, roi.height - 2);
+  strength.for_each_tile(interior, [&](const cv::Mat& values, cv::Rect part) {
+    for (int y = 0; y < part.height; ++y) {
+      const float* v = values.ptr<float>(y);
+      const int ry = part.y - roi.y + y, rx = part.x - roi.x;
+      const uchar* m = mask.ptr<uchar>(ry) + rx;
+      for (int x = 0; x < part.width; ++x)
+        if (m[x] && v[2 * x + 1] != 0.0f && v[2 * x] > threshold) candidates.push_back({v[2 * x], rx + x, ry});
+    }
+  });
   // Strongest first; equal strengths in reverse scan order, as OpenCV's sort by address does. Only as many
   // are sorted as the minimum distance is likely to need (sorting all local maxima of a big region costs
   // more than the rest together); the remainder is sorted only if those run out.

@@ -49,7 +49,7 @@ const TiledMap& SharedFrame::corner_map(int block_size) {
   const std::lock_guard<std::mutex> lock(mutex_);
   std::unique_ptr<TiledMap>& map = corners_[block_size];
   if (!map)
-    map = std::make_unique<TiledMap>(grey_, 1, corner_map_margin(block_size), [block_size](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
+    map = std::make_unique<TiledMap>(grey_, 2, corner_map_margin(block_size), [block_size](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
       compute_corner_tile(padded, inner, block_size, out);
     }, kCornerTile);
   return *map;

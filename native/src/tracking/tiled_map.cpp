@@ -50,17 +50,21 @@ float TiledMap::bilinear(double x, double y, int c) const {
   return static_cast<float>((1 - ay) * top + ay * bottom);
 }
 
-void TiledMap::copy(cv::Rect box, int c, cv::Mat& out) const {
-  out.create(box.size(), CV_32F);
+void TiledMap::for_each_tile(cv::Rect box, const std::function<void(const cv::Mat&, cv::Rect)>& visit) const {
   for (int ty = box.y / tile_; ty <= (box.br().y - 1) / tile_; ++ty)
     for (int tx = box.x / tile_; tx <= (box.br().x - 1) / tile_; ++tx) {
-      const cv::Rect inner = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & box;
-      const cv::Mat& t = tile(tx, ty);
-      cv::Mat part = t(inner - cv::Point(tx * tile_, ty * tile_));
-      cv::Mat dst = out(inner - box.tl());
-      const int from_to[] = {c, 0};
-      cv::mixChannels(&part, 1, &dst, 1, from_to, 1);
+      const cv::Rect part = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & box;
+      visit(tile(tx, ty)(part - cv::Point(tx * tile_, ty * tile_)), part);
     }
+}
+
+void TiledMap::copy(cv::Rect box, int c, cv::Mat& out) const {
+  out.create(box.size(), CV_32F);
+  for_each_tile(box, [&](const cv::Mat& values, cv::Rect part) {
+    cv::Mat dst = out(part - box.tl());
+    const int from_to[] = {c, 0};
+    cv::mixChannels(&values, 1, &dst, 1, from_to, 1);
+  });
 }
 
 int TiledMap::computed_tiles() const {

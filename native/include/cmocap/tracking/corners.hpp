@@ -10,8 +10,9 @@
 
 namespace cmocap {
 
-// The corner-strength map for TiledMap tiles: the smaller eigenvalue of the gradients' covariance over a
-// block of `block_size` px (cv::cornerMinEigenVal with a 3x3 Sobel), and its reach, px.
+// The corner-strength map for TiledMap tiles: channel 0 the smaller eigenvalue of the gradients' covariance
+// over a block of `block_size` px (cv::cornerMinEigenVal with a 3x3 Sobel), channel 1 whether the pixel is a
+// 3x3 local maximum of it (1) or not (0); and its reach, px.
 int corner_map_margin(int block_size);
 void compute_corner_tile(const cv::Mat& padded, cv::Rect inner, int block_size, cv::Mat& out);
 

@@ -29,6 +29,9 @@ class TiledMap {
   float bilinear(double x, double y, int c) const;
   // Copies channel `c` of the pixels `box` (inside the frame) into `out` (CV_32F, resized as needed).
   void copy(cv::Rect box, int c, cv::Mat& out) const;
+  // Calls visit(values, part) for each tile meeting `box` (inside the frame): `part` the image pixels of the
+  // tile inside the box, `values` (CV_32FC(channels)) the map on exactly those pixels.
+  void for_each_tile(cv::Rect box, const std::function<void(const cv::Mat& values, cv::Rect part)>& visit) const;
 
   cv::Size size() const { return grey_.size(); }
   int channels() const { return channels_; }
