@@ -31,7 +31,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
 }
 
-TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to) {
+TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>* corners) {
   const TrackSettings& s = run.settings;
   const Points& at_from = run.current;
   const bool closed = run.closed;
@@ -40,7 +40,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to) {
   Points guess = run.before.size() == at_from.size() ? extrapolate_contour(run.before, 0, at_from, 1, 2) : at_from;
   double motion = 0.0, agreement = 1.0;
   if (s.predict_motion) {
-    const MotionEstimate est = predict_motion(from, to, at_from, closed, s);
+    const MotionEstimate est = predict_motion(from, to, at_from, closed, s, corners);
     if (est.tracked > 0) {
       guess = est.points;
       motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);

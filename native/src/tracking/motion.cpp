@@ -35,43 +35,51 @@ glm::dvec2 apply(const cv::Mat& h, glm::dvec2 p) {
 
 }  // namespace
 
-MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
-                              const TrackSettings& s) {
-  MotionEstimate est;
-  est.points = points;
+std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points, bool closed, const TrackSettings& s) {
   const cv::Rect roi = contour_box(points, s.feature_band + 2.0, from.grey().size());
-  if (roi.width < 3 || roi.height < 3) return est;
+  if (roi.width < 3 || roi.height < 3) return {};
   // Closed contours: corners inside only (outside is background moving its own way); open ones: both sides.
   cv::Mat mask = contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi);
   if (closed) cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
   // Shi-Tomasi corners (5 px blocks, quality 0.005 of the best, 4 px apart) from the frame's shared map.
-  const std::vector<cv::Point2f> corners = select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
-  est.corners = static_cast<int>(corners.size());
-  if (corners.empty()) return est;
+  return select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
+}
 
-  // Forward and back with LK; corners another contour already tracked between these frames are reused.
+std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
+                                      const TrackSettings& s) {
   CornerFlows& cache = to.flows_from(from.index(), {s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon});
   std::vector<CornerFlow> flows(corners.size());
   std::vector<cv::Point2f> missing;
   std::vector<size_t> slot;
   for (size_t k = 0; k < corners.size(); ++k)
     if (!cache.find(corners[k], flows[k])) missing.push_back(corners[k]), slot.push_back(k);
-  if (!missing.empty()) {
-    const cv::Size window(s.lk_window, s.lk_window);
-    const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, s.lk_iterations, s.lk_epsilon);
-    std::vector<cv::Point2f> forward, backward = missing;
-    std::vector<uchar> ok_f, ok_b;
-    std::vector<float> err;
-    const std::vector<cv::Mat>& from_pyramid = from.pyramid(s.lk_window, s.lk_levels);
-    const std::vector<cv::Mat>& to_pyramid = to.pyramid(s.lk_window, s.lk_levels);
-    cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term);
-    cv::calcOpticalFlowPyrLK(to_pyramid, from_pyramid, forward, backward, ok_b, err, window, s.lk_levels, term,
-                             cv::OPTFLOW_USE_INITIAL_FLOW);
-    for (size_t j = 0; j < missing.size(); ++j) {
-      flows[slot[j]] = {forward[j], backward[j], ok_f[j] && ok_b[j]};
-      cache.insert(missing[j], flows[slot[j]]);
-    }
+  if (missing.empty()) return flows;
+  const cv::Size window(s.lk_window, s.lk_window);
+  const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, s.lk_iterations, s.lk_epsilon);
+  std::vector<cv::Point2f> forward, backward = missing;
+  std::vector<uchar> ok_f, ok_b;
+  std::vector<float> err;
+  const std::vector<cv::Mat>& from_pyramid = from.pyramid(s.lk_window, s.lk_levels);
+  const std::vector<cv::Mat>& to_pyramid = to.pyramid(s.lk_window, s.lk_levels);
+  cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term);
+  cv::calcOpticalFlowPyrLK(to_pyramid, from_pyramid, forward, backward, ok_b, err, window, s.lk_levels, term,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  for (size_t j = 0; j < missing.size(); ++j) {
+    flows[slot[j]] = {forward[j], backward[j], ok_f[j] && ok_b[j]};
+    cache.insert(missing[j], flows[slot[j]]);
   }
+  return flows;
+}
+
+MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
+                              const TrackSettings& s, const std::vector<cv::Point2f>* chosen) {
+  MotionEstimate est;
+  est.points = points;
+  const std::vector<cv::Point2f> corners = chosen ? *chosen : motion_corners(from, points, closed, s);
+  est.corners = static_cast<int>(corners.size());
+  if (corners.empty()) return est;
+  // Forward and back with LK; corners another contour already tracked between these frames are reused.
+  const std::vector<CornerFlow> flows = track_corners(from, to, corners, s);
 
   std::vector<cv::Point2f> src, dst;
   std::vector<double> fb;

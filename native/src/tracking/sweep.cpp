@@ -5,6 +5,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/motion.hpp"
 
 namespace cmocap {
 
@@ -65,15 +66,41 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
   const int from = frame_, to = frame_ + dir_;
   SharedFrame& a = shared_.get(from);
   SharedFrame& b = shared_.get(to, from);
-  // Frame-level work first, once, before the contours run in parallel: the pyramids they need.
+  std::vector<size_t> anchored, stepped;
   for (size_t i = 0; i < legs_.size(); ++i)
-    if (covers(legs_[i], to) && legs_[i].first != to && legs_[i].settings.predict_motion && !legs_[i].anchors.count(to)) {
+    if (covers(legs_[i], to)) (legs_[i].anchors.count(to) ? anchored : stepped).push_back(i);
+
+  // Frame-level work first, once for all contours: the pyramids, then every contour's corners (in parallel)
+  // and their LK in one batch per LK setting (each corner once, OpenCV parallel over corners).
+  std::vector<std::vector<cv::Point2f>> corners(legs_.size());
+  std::vector<size_t> predicting;
+  for (size_t i : stepped)
+    if (legs_[i].settings.predict_motion) {
+      predicting.push_back(i);
       a.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
       b.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
     }
-  std::vector<size_t> active;
-  for (size_t i = 0; i < legs_.size(); ++i)
-    if (covers(legs_[i], to)) active.push_back(i);
+  parallel(predicting.size(), [&](size_t k) {
+    const size_t i = predicting[k];
+    corners[i] = motion_corners(a, runs_[i].current, runs_[i].closed, runs_[i].settings);
+  });
+  std::map<LkParameters, std::pair<size_t, std::vector<cv::Point2f>>> batches;  // a leg with the settings, corners
+  for (size_t i : predicting) {
+    const TrackSettings& s = legs_[i].settings;
+    auto& batch = batches.try_emplace({s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon}, i, std::vector<cv::Point2f>{}).first->second;
+    batch.second.insert(batch.second.end(), corners[i].begin(), corners[i].end());
+  }
+  for (auto& [lk, batch] : batches) {
+    std::vector<cv::Point2f>& all = batch.second;
+    const auto order = [](cv::Point2f p, cv::Point2f q) { return p.y != q.y ? p.y < q.y : p.x < q.x; };
+    std::sort(all.begin(), all.end(), order);
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    track_corners(a, b, all, legs_[batch.first].settings);
+  }
+
+  // Then the contours' own steps, in parallel.
+  std::vector<size_t> active = anchored;
+  active.insert(active.end(), stepped.begin(), stepped.end());
   parallel(active.size(), [&](size_t k) {
     const size_t i = active[k];
     const auto anchor = legs_[i].anchors.find(to);
@@ -81,7 +108,7 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       restart_run(runs_[i], b, anchor->second);
       out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, b.grey().size())};
     } else {
-      out[i] = step_run(runs_[i], a, b);
+      out[i] = step_run(runs_[i], a, b, legs_[i].settings.predict_motion ? &corners[i] : nullptr);
     }
   });
   frame_ = to;

@@ -26,7 +26,9 @@ struct ContourRun {
 // (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.
 void restart_run(ContourRun& run, SharedFrame& frame, const Points& points);
 
-// Tracks the run's contour from `from` (its current frame) to `to` and moves the run there.
-TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to);
+// Tracks the run's contour from `from` (its current frame) to `to` and moves the run there. `corners`: the
+// run's motion_corners in `from`, when computed beforehand.
+TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to,
+                      const std::vector<cv::Point2f>* corners = nullptr);
 
 }  // namespace cmocap

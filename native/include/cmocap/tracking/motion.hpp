@@ -20,9 +20,20 @@ struct MotionEstimate {
   double fb_median = 0.0;   // median forward-backward error of the tracked corners, px
 };
 
+// The corners motion prediction tracks for the contour `points` in frame `from`: Shi-Tomasi corners
+// (whole pixels) inside a closed contour, near an open one, picked from the frame's shared corner map.
+std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points, bool closed,
+                                        const TrackSettings& settings);
+
+// LK forward from `from` to `to` and back of each corner, through the frames' shared cache: a corner already
+// tracked between these frames with these LK settings (by another contour) is not tracked again.
+std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
+                                      const TrackSettings& settings);
+
 // Predicts where `points` (at frame `from`) are in frame `to`, using (and filling) the frames' shared
-// pyramids and corner map. With no usable corners the contour is returned unchanged (tracked == 0).
+// pyramids, corner map and corner flows; `corners`, when given, are motion_corners(from, points, ...)
+// computed beforehand. With no usable corners the contour is returned unchanged (tracked == 0).
 MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
-                              const TrackSettings& settings);
+                              const TrackSettings& settings, const std::vector<cv::Point2f>* corners = nullptr);
 
 }  // namespace cmocap
