@@ -119,6 +119,18 @@ void BM_MotionPrediction10(benchmark::State& state) {
   }
 }
 
+// The same with every corner's LK already in the frames' cache: corners and fits only.
+void BM_MotionPrediction10WithoutLk(benchmark::State& state) {
+  InMemoryFrames frames({scene().frames[0], scene().frames[1]});
+  const TrackSettings s;
+  SharedFrames shared(frames);
+  SharedFrame& a = shared.get(0);
+  SharedFrame& b = shared.get(1, 0);
+  for (const Points& c : scene().contours) predict_motion(a, b, c, true, s);
+  for (auto _ : state)
+    for (const Points& c : scene().contours) benchmark::DoNotOptimize(predict_motion(a, b, c, true, s).points.data());
+}
+
 void BM_Snake10(benchmark::State& state) {
   InMemoryFrames frames(std::vector<cv::Mat>{scene().frames[1]});
   const SnakeSettings s;
@@ -156,6 +168,7 @@ BENCHMARK(BM_PyramidRebuiltInPlace)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CornersPerContourGoodFeatures)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CornersSharedTiledMap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MotionPrediction10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotionPrediction10WithoutLk)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Snake10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Track10)->ArgNames({"segment", "together"})->Args({0, 1})->Args({0, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
