@@ -139,15 +139,8 @@ def run_track(args, cmocap):
     frames = _open_frames(cmocap, _video_path(args, shot), args.cache_mb)
     # All contours in one call: each frame is decoded and prepared once for all of them.
     jobs = [_track_job(cmocap, frames, contour, args.start, args.end) for contour in chosen]
-    try:
-        results = cmocap.track_contours(frames, jobs)
-    except (ValueError, IndexError) as error:
-        # The tracker names a contour by its place in the list ("contour 2: ..."): name it as the file does.
-        message = str(error)
-        for k, contour in enumerate(chosen):
-            if len(chosen) > 1 and message.startswith(f"contour {k}: "):
-                message = f"contour {contour.name!r}: " + message[len(f"contour {k}: "):]
-        raise type(error)(message) from None
+    # (Each job was checked above, naming its contour; the tracker's own checks name it by its place.)
+    results = cmocap.track_contours(frames, jobs)
     for contour, job, result in zip(chosen, jobs, results):
         count = _store(contour, job, result)
         print(f"{contour.name}: tracked {count} frames", file=sys.stderr)
