@@ -9,6 +9,7 @@
 
 #include "bindings.hpp"
 #include "cmocap/core/errors.hpp"
+#include "cmocap/solve/placement.hpp"
 #include "cmocap/solve/pull.hpp"
 #include "cmocap/solve/solve.hpp"
 #include "ndarray.hpp"
@@ -187,10 +188,21 @@ in pixels after Blender's percentage.)doc")
 
   py::class_<ContourAnchors>(m, "Anchors", R"doc(
 The anchors of one contour made in one anchor frame: per vertex, the segment index and the position in that
-segment's local frame (paper 5.1). Made by anchor_contour, or rebuilt from stored arrays with the rig.)doc")
-      .def(py::init([](const RigPtr& rig, int frame, const py::handle& segments, const py::handle& local) {
+segment's local frame (paper 5.1); for outline anchors (side +1 or -1, 0 = a fixed anchor) the height `along`
+the segment where the anchor follows the segment's outline. Made by anchor_contour, or rebuilt from stored
+arrays with the rig.)doc")
+      .def(py::init([](const RigPtr& rig, int frame, const py::handle& segments, const py::handle& local,
+                       const py::handle& sides, const py::handle& along) {
              const auto seg = real_array(segments, "segments", {-1});
              const auto loc = real_array(local, "local", {seg.shape(0), 3});
+             if (sides.is_none() != along.is_none()) throw py::value_error("give both sides and along, or neither");
+             std::vector<double> side_of(static_cast<size_t>(seg.shape(0)), 0.0), along_of(side_of);
+             if (!sides.is_none()) {
+               const auto sd = real_array(sides, "sides", {seg.shape(0)});
+               const auto al = real_array(along, "along", {seg.shape(0)});
+               side_of.assign(sd.data(), sd.data() + sd.shape(0));
+               along_of.assign(al.data(), al.data() + al.shape(0));
+             }
              ContourAnchors a;
              a.frame = frame;
              a.rig = rig_signature(*rig);
@@ -198,10 +210,22 @@ segment's local frame (paper 5.1). Made by anchor_contour, or rebuilt from store
                const double s = seg.data()[i];
                if (s != std::floor(s) || s < 0 || s >= rig->segment_count())
                  throw py::value_error("segments[" + std::to_string(i) + "] is not a segment index of the rig");
-               a.points.push_back({static_cast<int>(s), {loc.data()[3 * i], loc.data()[3 * i + 1], loc.data()[3 * i + 2]}});
+               Anchor an;
+               an.segment = static_cast<int>(s);
+               an.local = {loc.data()[3 * i], loc.data()[3 * i + 1], loc.data()[3 * i + 2]};
+               const double side = side_of[static_cast<size_t>(i)];
+               if (side != 0.0 && side != 1.0 && side != -1.0)
+                 throw py::value_error("sides[" + std::to_string(i) + "] must be -1, 0 or +1");
+               if (side != 0.0) {
+                 an.kind = AnchorKind::Outline;
+                 an.side = static_cast<int>(side);
+                 an.along = along_of[static_cast<size_t>(i)];
+               }
+               a.points.push_back(an);
              }
              return a;
-           }), py::arg("rig"), py::arg("frame"), py::arg("segments"), py::arg("local"))
+           }), py::arg("rig"), py::arg("frame"), py::arg("segments"), py::arg("local"), py::arg("sides") = py::none(),
+           py::arg("along") = py::none())
       .def_readonly("frame", &ContourAnchors::frame)
       .def_property_readonly("segments", [](const ContourAnchors& a) {
         std::vector<int> s;
@@ -214,9 +238,20 @@ segment's local frame (paper 5.1). Made by anchor_contour, or rebuilt from store
           for (int k = 0; k < 3; ++k) out.mutable_data()[3 * i + static_cast<size_t>(k)] = a.points[i].local[k];
         return out;
       })
+      .def_property_readonly("sides", [](const ContourAnchors& a) {
+        std::vector<int> s;
+        for (const auto& p : a.points) s.push_back(p.kind == AnchorKind::Outline ? p.side : 0);
+        return py::array_t<int>(static_cast<py::ssize_t>(s.size()), s.data());
+      })
+      .def_property_readonly("along", [](const ContourAnchors& a) {
+        std::vector<double> s;
+        for (const auto& p : a.points) s.push_back(p.kind == AnchorKind::Outline ? p.along : 0.0);
+        return py::array_t<double>(static_cast<py::ssize_t>(s.size()), s.data());
+      })
       .def("__len__", [](const ContourAnchors& a) { return a.points.size(); });
 
-  py::enum_<AnchorDepth>(m, "AnchorDepth").value("AXIS", AnchorDepth::Axis).value("SURFACE", AnchorDepth::Surface);
+  py::enum_<AnchorDepth>(m, "AnchorDepth").value("AXIS", AnchorDepth::Axis).value("SURFACE", AnchorDepth::Surface)
+      .value("OUTLINE", AnchorDepth::Outline);
   m.def("anchor_contour", [](const RigPtr& rig, const Pose& pose, const Camera& camera, int frame, const py::handle& points,
                              const std::optional<std::string>& segment, const std::optional<std::string>& supersegment,
                              AnchorDepth depth) {
@@ -226,7 +261,9 @@ segment's local frame (paper 5.1). Made by anchor_contour, or rebuilt from store
         py::arg("segment") = py::none(), py::arg("supersegment") = py::none(), py::arg("depth") = AnchorDepth::Axis, R"doc(
 Anchors contour `points` (N, 2) in `frame`, where the rig is aligned in `pose`: each vertex goes to the nearest
 projected segment axis among all segments, one supersegment's or one segment's, on its viewing ray at the
-depth of that axis (AXIS, the paper's rule) or where the ray meets the segment's body surface (SURFACE).)doc");
+depth of that axis (AXIS, the paper's rule) or where the ray meets the segment's body surface (SURFACE); or
+(OUTLINE) to the nearest point of that segment's outline, which then follows the outline as the body turns:
+the choice for contours that track the body's edge (segments without shape fall back to AXIS).)doc");
 
   py::enum_<PullType>(m, "PullType").value("TRANSLATION", PullType::Translation).value("IMAGE_PLANE", PullType::ImagePlane)
       .value("EULER_X", PullType::EulerX).value("EULER_Y", PullType::EulerY).value("EULER_Z", PullType::EulerZ)
@@ -314,7 +351,14 @@ Re-solves one frame from `start` (its current pose) with `prior` (the key-frame 
 (Pose, rms_px). Releases the GIL.)doc")
       .def("anchor_rms", [](Solver& s, int frame, const py::handle& points, const Pose& pose) {
              return anchor_rms_px(*s.ctx, frame, frame_points_from(points), pose);
-           }, py::arg("frame"), py::arg("points"), py::arg("pose"), "RMS px between contour points and projected anchors.");
+           }, py::arg("frame"), py::arg("points"), py::arg("pose"), "RMS px between contour points and projected anchors.")
+      .def("project_anchors", [](Solver& s, int frame, const Pose& pose) {
+             check_pose(*s.rig, pose);
+             py::list out;
+             for (const auto& pts : project_anchors(*s.ctx, frame, pose)) out.append(array_from_points(pts));
+             return out;
+           }, py::arg("frame"), py::arg("pose"),
+           "The anchors of `frame` projected in `pose`: one (N_c, 2) pixel array per contour (outline anchors on the outline).");
 
   m.def("solve_motion", [](const RigPtr& rig, const Camera& camera, const std::vector<PyContour>& contours,
                            const std::vector<int>& key_frames, const py::handle& key_rotations, const py::handle& key_translations,

@@ -134,6 +134,25 @@ def bvh_motion(rig, frames, step=4):
 
 
 # ---- contours ----
+def sections_of(rig, segment):
+    sections = rig.shape(segment) or [{"t": 0.0, "center": (0.0, 0.0), "radius": (0.03, 0.03)},
+                                      {"t": 1.0, "center": (0.0, 0.0), "radius": (0.03, 0.03)}]
+    ts = np.array([s["t"] for s in sections])
+    table = np.array([[s["center"][0], s["center"][1], s["radius"][0], s["radius"][1]] for s in sections])
+    return ts, table
+
+
+def section(ts, table, t):
+    """Centre (x, z) and radii (x, z) at fractions t (any shape), linear between sections, held beyond."""
+    return np.stack([np.interp(t, ts, table[:, k]) for k in range(4)], axis=-1)
+
+
+def contour_heights(count):
+    """Fractions along the segment of a contour's points (pairs: one on each side) and their sides."""
+    k = np.arange(count)
+    return 0.1 + 0.8 * (k // 2) / max(1, count // 2 - 1), np.where(k % 2 == 0, 1.0, -1.0)
+
+
 def outline_points(rig, cm, gt_rot, gt_trans, cam, segment, count):
     """Material points on the segment's surface near its silhouette in frame 0, as (N, 3) local points."""
     world = rig.forward_kinematics(cm.Pose(gt_trans[0], gt_rot[0]))[segment]
@@ -142,20 +161,64 @@ def outline_points(rig, cm, gt_rot, gt_trans, cam, segment, count):
     side_world = np.cross(axis, view)
     side_world /= np.linalg.norm(side_world)
     side = world[:3, :3].T @ side_world  # In the segment's frame (orthogonal to its +Y).
-    sections = rig.shape(segment) or [{"t": 0.0, "center": (0.0, 0.0), "radius": (0.03, 0.03)},
-                                      {"t": 1.0, "center": (0.0, 0.0), "radius": (0.03, 0.03)}]
-    ts = np.array([s["t"] for s in sections])
+    ts, table = sections_of(rig, segment)
     length = rig.lengths[segment]
-    pts = []
-    for k in range(count):
-        t = 0.1 + 0.8 * (k // 2) / max(1, count // 2 - 1)
-        c = np.array([np.interp(t, ts, [s["center"][0] for s in sections]), np.interp(t, ts, [s["center"][1] for s in sections])])
-        r = np.array([np.interp(t, ts, [s["radius"][0] for s in sections]), np.interp(t, ts, [s["radius"][1] for s in sections])])
-        sign = 1.0 if k % 2 == 0 else -1.0
-        # The ellipse point whose normal is along +-side: x = rx^2 sx / n, z = rz^2 sz / n.
-        n = np.sqrt((r[0] * side[0]) ** 2 + (r[1] * side[2]) ** 2) + 1e-12
-        pts.append([c[0] + sign * r[0] ** 2 * side[0] / n, t * length, c[1] + sign * r[1] ** 2 * side[2] / n])
-    return np.array(pts)
+    t, sign = contour_heights(count)
+    cx, cz, rx, rz = np.moveaxis(section(ts, table, t), -1, 0)
+    # The ellipse point whose normal is along +-side: x = rx^2 sx / n, z = rz^2 sz / n.
+    n = np.sqrt((rx * side[0]) ** 2 + (rz * side[2]) ** 2) + 1e-12
+    return np.stack([cx + sign * rx ** 2 * side[0] / n, t * length, cz + sign * rz ** 2 * side[2] / n], axis=-1)
+
+
+def silhouette_track(rig, cm, cam, gt_rot, gt_trans, segment, count, perspective, samples=1440):
+    """(F, N, 2) pixels: per frame, the points of the segment's outline at fixed heights along it, on its two
+    sides -- where the viewing ray grazes the swept elliptical surface (normal N = dp/dy x dp/dtheta, from
+    finite differences, orthogonal to the ray). Found by a dense scan of the cross-section for sign changes,
+    refined by bisection; side +1 is where N . (Y x ray) > 0, the convention of cmocap's outline anchors."""
+    ts, table = sections_of(rig, segment)
+    length = rig.lengths[segment]
+    t, sign = contour_heights(count)
+    y = t * length
+
+    def surface(yy, th):
+        cx, cz, rx, rz = np.moveaxis(section(ts, table, yy / length), -1, 0)
+        return np.stack([cx + rx * np.cos(th), yy + 0 * th, cz + rz * np.sin(th)], axis=-1)
+
+    h = 1e-6 * length
+    out = np.zeros((len(gt_rot), count, 2))
+    for f in range(len(gt_rot)):
+        world = rig.forward_kinematics(cm.Pose(gt_trans[f], gt_rot[f]))[segment]
+        rot, origin = world[:3, :3], world[:3, 3]
+        cam_world = CAMERAS[id(cam)][min(f, len(CAMERAS[id(cam)]) - 1)]
+        eye = rot.T @ (cam_world[:3, 3] - origin)
+        view = rot.T @ -cam_world[:3, 2]
+
+        def grazing(th):
+            yy = np.broadcast_to(y[:, None], th.shape)
+            p = surface(yy, th)
+            n = np.cross(surface(yy, th) - surface(yy - h, th), surface(yy, th + 1e-6) - surface(yy, th - 1e-6))
+            ray = p - eye if perspective else np.broadcast_to(view, p.shape)
+            side = n[..., 0] * ray[..., 2] - n[..., 2] * ray[..., 0]  # N . (Y x ray)
+            return np.sum(ray * n, axis=-1), side, p
+
+        th = np.linspace(0.0, 2 * np.pi, samples, endpoint=False)[None, :] + np.zeros((count, 1))
+        g, side, _ = grazing(th)
+        g_next = np.roll(g, -1, axis=1)
+        ok = (np.sign(g) != np.sign(g_next)) & (side * sign[:, None] > 0)
+        k = np.argmax(ok, axis=1)
+        lo = th[np.arange(count), k]
+        hi = lo + 2 * np.pi / samples
+        g_lo = g[np.arange(count), k]
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            g_mid, _, _ = grazing(mid[:, None])
+            same = np.sign(g_mid[:, 0]) == np.sign(g_lo)
+            lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+            g_lo = np.where(same, g_mid[:, 0], g_lo)
+        _, _, p = grazing((0.5 * (lo + hi))[:, None])
+        local = p[:, 0]
+        out[f] = cam.project(local @ rot.T + origin, f)
+    return out
 
 
 CAMERAS = {}
@@ -202,65 +265,65 @@ def corrupt(tracks, rng):
 
 
 # ---- one experiment ----
-def reprojection_px(cm, rig, cam, rot, trans, frames, keys, contour_segments, anchors, perfect):
+def reprojection_px(cm, solver, rot, trans, frames, perfect):
     """Distances (px) between the solution's projected anchors and the perfect contour points."""
     out = []
     for f in frames:
-        world = rig.forward_kinematics(cm.Pose(trans[f], rot[f]))
-        nearest = min(range(len(keys)), key=lambda i: (abs(keys[i] - f), keys[i]))
-        for c in range(len(contour_segments)):
-            a = anchors[c][nearest]
-            pts = np.einsum("nij,nj->ni", world[a.segments], np.c_[a.local, np.ones(len(a))])[:, :3]
-            out.append(np.linalg.norm(cam.project(pts, int(f)) - perfect[c][f], axis=1))
+        projected = solver.project_anchors(int(f), cm.Pose(trans[f], rot[f]))
+        out += [np.linalg.norm(projected[c] - perfect[c][f], axis=1) for c in range(len(perfect))]
     return np.concatenate(out)
 
 
-METHODS = ("interpolation", "pull", "least_squares", "least_squares_surface")
+# method -> (solve method, anchors)
+METHODS = {
+    "interpolation": ("INTERPOLATION", "AXIS"),
+    "pull": ("PULL", "AXIS"),
+    "pull, outline anchors": ("PULL", "OUTLINE"),
+    "least squares, axis anchors": ("LEAST_SQUARES", "AXIS"),
+    "least squares, surface anchors": ("LEAST_SQUARES", "SURFACE"),
+    "least squares, outline anchors": ("LEAST_SQUARES", "OUTLINE"),
+}
 
 
-def run_case(cm, rig, cam, gt_rot, gt_trans, contour_segments, translation_segment, points_per_contour, noisy, rng,
-             ls_options):
+def run_case(cm, rig, cam, perspective, gt_rot, gt_trans, contour_segments, translation_segment, points_per_contour,
+             contour_kind, noisy, rng, ls_options, methods):
     frames = len(gt_rot)
     keys = list(range(0, frames, 10))
     if keys[-1] != frames - 1:
         keys.append(frames - 1)
-    locals_ = [outline_points(rig, cm, gt_rot, gt_trans, cam, s, points_per_contour) for s in contour_segments]
-    perfect = [project_track(rig, cm, cam, gt_rot, gt_trans, s, loc) for s, loc in zip(contour_segments, locals_)]
+    if contour_kind == "material":
+        locals_ = [outline_points(rig, cm, gt_rot, gt_trans, cam, s, points_per_contour) for s in contour_segments]
+        perfect = [project_track(rig, cm, cam, gt_rot, gt_trans, s, loc) for s, loc in zip(contour_segments, locals_)]
+    else:
+        perfect = [silhouette_track(rig, cm, cam, gt_rot, gt_trans, s, points_per_contour, perspective)
+                   for s in contour_segments]
     tracks = corrupt(perfect, rng) if noisy else perfect
     names = rig.segment_names
-    def anchor_all(depth):
-        return [[cm.anchor_contour(rig, cm.Pose(gt_trans[k], gt_rot[k]), cam, k, tr[k], segment=names[s], depth=depth)
-                 for k in keys] for s, tr in zip(contour_segments, tracks)]
-
-    anchors = anchor_all(cm.AnchorDepth.AXIS)
-    surface = anchor_all(cm.AnchorDepth.SURFACE)
-    setups = {
-        "pull": [cm.ContourSetup(a, pull=cm.PullType.TRANSLATION if s == translation_segment else cm.PullType.IMAGE_PLANE,
-                                 name=names[s]) for s, a in zip(contour_segments, anchors)],
-        "least_squares": [cm.ContourSetup(a, name=names[s]) for s, a in zip(contour_segments, anchors)],
-        "least_squares_surface": [cm.ContourSetup(a, name=names[s]) for s, a in zip(contour_segments, surface)],
-    }
-    setups["interpolation"] = setups["least_squares"]
+    anchors = {}
+    for depth in {d for _, d in methods.values()}:
+        anchors[depth] = [[cm.anchor_contour(rig, cm.Pose(gt_trans[k], gt_rot[k]), cam, k, tr[k], segment=names[s],
+                                             depth=getattr(cm.AnchorDepth, depth)) for k in keys]
+                          for s, tr in zip(contour_segments, tracks)]
     non_key = np.array([f for f in range(frames) if f not in keys])
     seg = np.array(contour_segments)
     results = {}
-    for method in METHODS:
+    for method, (solve_method, depth) in methods.items():
+        pull = solve_method == "PULL"
+        setup = [cm.ContourSetup(a, name=names[s], pull=cm.PullType.TRANSLATION if pull and s == translation_segment
+                                 else cm.PullType.IMAGE_PLANE) for s, a in zip(contour_segments, anchors[depth])]
         settings = cm.SolveSettings()
-        settings.method = {"interpolation": cm.SolveMethod.INTERPOLATION, "pull": cm.SolveMethod.PULL,
-                           "least_squares": cm.SolveMethod.LEAST_SQUARES,
-                           "least_squares_surface": cm.SolveMethod.LEAST_SQUARES}[method]
+        settings.method = getattr(cm.SolveMethod, solve_method)
         ls = settings.least_squares
         for key, value in ls_options.items():
             if value is not None:
-                setattr(ls, key, value)
+                setattr(ls, key, getattr(cm.RobustLoss, value) if key == "loss" else value)
         settings.least_squares = ls
-        solver = cm.Solver(rig, cam, setups[method])
+        solver = cm.Solver(rig, cam, setup)
         start = time.perf_counter()
         rot, trans, _ = solver.solve_motion(keys, gt_rot[keys], gt_trans[keys], 0, tracks, settings)
         elapsed = time.perf_counter() - start
         ang = geodesic_deg(rot[non_key][:, seg], gt_rot[non_key][:, seg]).ravel()
-        px = reprojection_px(cm, rig, cam, rot, trans, non_key, keys, contour_segments,
-                             surface if method.endswith("surface") else anchors, perfect)
+        px = reprojection_px(cm, solver, rot, trans, non_key, perfect)
         results[method] = dict(mean_deg=float(ang.mean()), p95_deg=float(np.percentile(ang, 95)),
                                mean_px=float(px.mean()), p95_px=float(np.percentile(px, 95)),
                                fps=frames / elapsed)
@@ -313,11 +376,19 @@ def main():
     parser.add_argument("--prior", type=float, help="least squares prior_weight (default: the library's)")
     parser.add_argument("--smooth", type=float, help="least squares smoothness_weight")
     parser.add_argument("--loss-scale", type=float, help="least squares loss_scale_px")
+    parser.add_argument("--loss", choices=["NONE", "HUBER", "CAUCHY"], help="least squares robust loss")
+    parser.add_argument("--contours", choices=["outline", "material", "both"], default="both",
+                        help="outline: points at fixed heights on each segment's silhouette in every frame (what a "
+                             "tracker following the image edge gives); material: surface points on the silhouette "
+                             "of frame 0, followed as they turn away")
+    parser.add_argument("--camera", choices=["orthographic", "perspective"], help="one camera only")
+    parser.add_argument("--methods", help="comma-separated substrings of the method names to run")
     parser.add_argument("--diagnose-anchors", action="store_true",
                         help="horse walk, orthographic, perfect contours: least squares with the paper's anchors and "
                              "with exact anchors (the true material points), at prior weights 10 and 1")
     args = parser.parse_args()
-    ls_options = {"prior_weight": args.prior, "smoothness_weight": args.smooth, "loss_scale_px": args.loss_scale}
+    ls_options = {"prior_weight": args.prior, "smoothness_weight": args.smooth, "loss_scale_px": args.loss_scale,
+                  "loss": args.loss}
     sys.path.insert(0, str(pathlib.Path(args.build) / "addon"))
     from contour_mocap import cmocap as cm
 
@@ -343,6 +414,8 @@ def main():
     else:
         print("../shared absent: the CMU case is skipped")
     rng = np.random.default_rng(0)
+    kinds = ("outline", "material") if args.contours == "both" else (args.contours,)
+    methods = {m: METHODS[m] for m in METHODS if not args.methods or any(k in m for k in args.methods.split(","))}
     print("| motion | camera | contours | method | mean deg | p95 deg | mean px | p95 px | frames/s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, rig, rot, trans, contour_names, side, distance in cases:
@@ -353,13 +426,17 @@ def main():
         rest_root = rig.forward_kinematics(rig.rest_pose())[0][:3, 3]
         cameras = make_cameras(cm, trans, rest_root, side, distance)
         for cam_name, cam in cameras.items():
-            for noisy in (False, True):
-                res = run_case(cm, rig, cam, rot, trans, segs, segs[0], args.points, noisy, rng, ls_options)
-                label = "1 px + 10 % outliers" if noisy else "perfect"
-                for method in METHODS:
-                    r = res[method]
-                    print(f"| {name} | {cam_name} | {label} | {method} | {r['mean_deg']:.2f} | {r['p95_deg']:.2f} | "
-                          f"{r['mean_px']:.2f} | {r['p95_px']:.2f} | {r['fps']:.0f} |", flush=True)
+            if args.camera and cam_name != args.camera:
+                continue
+            for kind in kinds:
+                for noisy in (False, True):
+                    res = run_case(cm, rig, cam, cam_name == "perspective", rot, trans, segs, segs[0], args.points,
+                                   kind, noisy, rng, ls_options, methods)
+                    label = f"{kind}, " + ("1 px + 10 % outliers" if noisy else "perfect")
+                    for method in methods:
+                        r = res[method]
+                        print(f"| {name} | {cam_name} | {label} | {method} | {r['mean_deg']:.2f} | {r['p95_deg']:.2f} | "
+                              f"{r['mean_px']:.2f} | {r['p95_px']:.2f} | {r['fps']:.0f} |", flush=True)
 
 
 if __name__ == "__main__":

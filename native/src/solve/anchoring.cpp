@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "cmocap/core/errors.hpp"
+#include "cmocap/solve/outline.hpp"
 
 namespace cmocap::solve {
 
@@ -30,25 +31,9 @@ glm::dvec3 segment_point_nearest_ray(const glm::dvec3& a, const glm::dvec3& b, c
   return a + std::clamp(t, 0.0, 1.0) * u;
 }
 
-// The segment's cross-section at height y (local +Y), linearly interpolated, held beyond the end sections.
-ShapeSection section_at(const Segment& seg, double y) {
-  const auto& sec = seg.shape;
-  const double t = y / seg.length;
-  if (t <= sec.front().t) return sec.front();
-  if (t >= sec.back().t) return sec.back();
-  size_t k = 1;
-  while (sec[k].t < t) ++k;
-  const double u = (t - sec[k - 1].t) / std::max(sec[k].t - sec[k - 1].t, 1e-12);
-  ShapeSection out;
-  out.t = t;
-  out.center = sec[k - 1].center + u * (sec[k].center - sec[k - 1].center);
-  out.radius = sec[k - 1].radius + u * (sec[k].radius - sec[k - 1].radius);
-  return out;
-}
-
 // Normalised elliptical distance of a local point from the body surface: < 1 inside, 1 on it.
 double surface_measure(const Segment& seg, const glm::dvec3& p) {
-  const ShapeSection s = section_at(seg, std::clamp(p.y, 0.0, seg.length));
+  const SectionAt s = section_at(seg, std::clamp(p.y, 0.0, seg.length));
   const double dx = (p.x - s.center.x) / s.radius.x, dz = (p.z - s.center.y) / s.radius.y;
   return dx * dx + dz * dz;
 }
@@ -86,6 +71,40 @@ double surface_parameter(const Segment& seg, const glm::dvec3& o, const glm::dve
     else lo = m1;
   }
   return 0.5 * (lo + hi);
+}
+
+// The outline anchor of `segment` whose image is nearest `pixel`: a coarse scan of heights on both sides, then
+// a golden-section refinement around the best.
+Anchor nearest_outline_anchor(const Segment& segment, int index, const glm::dmat4& world, const CameraView& view,
+                              const glm::dvec2& pixel) {
+  const LocalEye eye = local_eye(view, world);
+  auto distance2 = [&](double y, int side) {
+    const glm::dvec3 p(world * glm::dvec4(outline_point(segment, y, side, eye).local, 1.0));
+    const glm::dvec2 d = view.project(p) - pixel;
+    return glm::dot(d, d);
+  };
+  const int n = 64;
+  const double step = segment.length / n;
+  double best_y = 0.0, best_d = std::numeric_limits<double>::infinity();
+  int best_side = 1;
+  for (int side : {1, -1})
+    for (int i = 0; i <= n; ++i) {
+      const double d = distance2(i * step, side);
+      if (d < best_d) best_d = d, best_y = i * step, best_side = side;
+    }
+  double lo = std::max(best_y - step, 0.0), hi = std::min(best_y + step, segment.length);
+  for (int k = 0; k < 50; ++k) {
+    const double m1 = lo + 0.382 * (hi - lo), m2 = lo + 0.618 * (hi - lo);
+    if (distance2(m1, best_side) < distance2(m2, best_side)) hi = m2;
+    else lo = m1;
+  }
+  Anchor a;
+  a.segment = index;
+  a.kind = AnchorKind::Outline;
+  a.along = 0.5 * (lo + hi);
+  a.side = best_side;
+  a.local = outline_point(segment, a.along, a.side, eye).local;
+  return a;
 }
 
 }  // namespace
@@ -147,14 +166,18 @@ ContourAnchors anchor_contour(const RigModel& model, const Pose& pose, const Cam
       const double d = distance2_to_segment(p, axes[k].head_px, axes[k].tail_px);
       if (d < best_d) { best_d = d; best = k; }
     }
+    const int seg = candidates[best];
+    const Segment& segment = model.segments[static_cast<size_t>(seg)];
+    if (depth == AnchorDepth::Outline && !segment.shape.empty()) {
+      out.points.push_back(nearest_outline_anchor(segment, seg, data.world[static_cast<size_t>(seg)], view, p));
+      continue;
+    }
     const Ray ray = view.ray(p);
     const glm::dvec3 on_axis = segment_point_nearest_ray(axes[best].head, axes[best].tail, ray);
     // The vertex itself in 3D: the point of its viewing ray at the depth of the axis point.
     const double t_axis = glm::dot(on_axis - ray.origin, ray.direction);
-    const int seg = candidates[best];
     const glm::dmat4 to_local = glm::inverse(data.world[static_cast<size_t>(seg)]);
     const glm::dvec3 o(to_local * glm::dvec4(ray.origin, 1.0)), d(to_local * glm::dvec4(ray.direction, 0.0));
-    const Segment& segment = model.segments[static_cast<size_t>(seg)];
     const double t = depth == AnchorDepth::Surface && !segment.shape.empty() ? surface_parameter(segment, o, d, t_axis)
                                                                               : t_axis;
     out.points.push_back({seg, o + t * d});

@@ -38,6 +38,14 @@ SolveContext::SolveContext(const RigModel& model, const Camera& camera, const st
         if (a.segment < 0 || a.segment >= n) throw InvalidArgument(who + ": anchor segment index out of range");
         if (!std::isfinite(a.local.x) || !std::isfinite(a.local.y) || !std::isfinite(a.local.z))
           throw InvalidArgument(who + ": non-finite anchor position");
+        if (a.kind == AnchorKind::Outline) {
+          const Segment& seg = model.segments[static_cast<size_t>(a.segment)];
+          if (seg.shape.empty())
+            throw InvalidArgument(who + ": outline anchor on segment '" + seg.name + "', which has no shape");
+          if (a.side != 1 && a.side != -1) throw InvalidArgument(who + ": outline anchor side must be +1 or -1");
+          if (!(a.along >= 0.0 && a.along <= seg.length))
+            throw InvalidArgument(who + ": outline anchor height outside [0, length] of '" + seg.name + "'");
+        }
       }
     }
     if (setup.ik_supersegment >= static_cast<int>(model.supersegments.size()))

@@ -8,6 +8,7 @@
 
 #include "cmocap/core/errors.hpp"
 #include "cmocap/rig/limits.hpp"
+#include "cmocap/solve/placement.hpp"
 #include "cmocap/solve/rotations.hpp"
 
 namespace cmocap::solve {
@@ -15,8 +16,7 @@ namespace cmocap::solve {
 namespace {
 
 struct Target {
-  int segment;
-  glm::dvec3 local;
+  Anchor anchor;
   glm::dvec2 pixel;
   double weight;  // Contour weight.
 };
@@ -54,7 +54,7 @@ Problem make_problem(const SolveContext& ctx, int frame, const FrameContours& po
     const double w = ctx.contours()[c].weight;
     for (size_t i = 0; i < points[c].size(); ++i) {
       const Anchor& a = anchors.points[i];
-      p.targets.push_back({a.segment, a.local, points[c][i], w});
+      p.targets.push_back({a, points[c][i], w});
       for (int s : ctx.chain(a.segment)) is_active[static_cast<size_t>(s)] = 1;
     }
   }
@@ -121,8 +121,11 @@ void visit_residuals(const Problem& p, const Pose& pose, const RigData& data, Si
   constexpr bool kDerivatives = Sink::kDerivatives;
   std::vector<int> cols;
   std::vector<double> dx, dy;
+  const bool perspective = p.view.perspective();
+  const glm::dvec3 eye = perspective ? glm::dvec3(p.view.camera_to_world()[3]) : glm::dvec3(0.0);
   for (const Target& t : p.targets) {
-    const glm::dvec3 world(data.world[static_cast<size_t>(t.segment)] * glm::dvec4(t.local, 1.0));
+    const PlacedAnchor placed = place_anchor(p.ctx.model(), data, p.view, t.anchor);
+    const glm::dvec3& world = placed.world;
     glm::dvec3 jx, jy;
     const glm::dvec2 r = (kDerivatives ? p.view.project(world, jx, jy) : p.view.project(world)) - t.pixel;
     cols.clear(); dx.clear(); dy.clear();
@@ -131,17 +134,30 @@ void visit_residuals(const Problem& p, const Pose& pose, const RigData& data, Si
       sink.point(r.x, r.y, nullptr, nullptr, nullptr, 0, 0.0, t.weight, e);
       continue;
     }
+    // An outline anchor also slides by d theta = K . d eye (K its eye gradient): a rotation w about a head h
+    // moves the eye, seen from the segment, by -(w x (eye - h)) (perspective) or -(w x view) (orthographic),
+    // so d theta / d w = K x a with a = eye - h or the view direction; a root shift t gives d theta = -K . t.
+    const double mx = placed.slides ? glm::dot(jx, placed.slide) : 0.0;
+    const double my = placed.slides ? glm::dot(jy, placed.slide) : 0.0;
+    const glm::dvec3& k_eye = placed.eye_gradient;
+    const glm::dvec3 view = perspective || !placed.slides ? glm::dvec3(0.0) : p.view.view_direction(world);
     for (int k = 0; k < p.translation_cols; ++k) {
       cols.push_back(k);
-      dx.push_back(jx[k]);
-      dy.push_back(jy[k]);
+      dx.push_back(jx[k] - (perspective ? mx * k_eye[k] : 0.0));
+      dy.push_back(jy[k] - (perspective ? my * k_eye[k] : 0.0));
     }
-    for (int s : p.ctx.chain(t.segment)) {
+    for (int s : p.ctx.chain(t.anchor.segment)) {
       const glm::dmat4& w = data.world[static_cast<size_t>(s)];
       const glm::dmat3 rt = glm::transpose(glm::dmat3(w));
       const glm::dvec3 c = world - glm::dvec3(w[3]);
       const double share = p.share[static_cast<size_t>(s)];
-      const glm::dvec3 gx = share * (rt * glm::cross(c, jx)), gy = share * (rt * glm::cross(c, jy));
+      glm::dvec3 ux = glm::cross(c, jx), uy = glm::cross(c, jy);
+      if (placed.slides) {
+        const glm::dvec3 d_theta = glm::cross(k_eye, perspective ? eye - glm::dvec3(w[3]) : view);
+        ux += mx * d_theta;
+        uy += my * d_theta;
+      }
+      const glm::dvec3 gx = share * (rt * ux), gy = share * (rt * uy);
       const int col = p.column[static_cast<size_t>(s)];
       // Joints of one distributed block are consecutive on the chain: their derivatives add up.
       const bool same_block = !cols.empty() && cols.back() == col + 2;

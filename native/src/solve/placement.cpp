@@ -1,0 +1,37 @@
+#include "cmocap/solve/placement.hpp"
+
+#include <glm/mat3x3.hpp>
+
+#include "cmocap/solve/outline.hpp"
+
+namespace cmocap::solve {
+
+PlacedAnchor place_anchor(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor) {
+  const glm::dmat4& w = data.world[static_cast<size_t>(anchor.segment)];
+  PlacedAnchor out;
+  if (anchor.kind != AnchorKind::Outline) {
+    out.world = glm::dvec3(w * glm::dvec4(anchor.local, 1.0));
+    return out;
+  }
+  const OutlinePoint p =
+      outline_point(model.segments[static_cast<size_t>(anchor.segment)], anchor.along, anchor.side, local_eye(view, w));
+  const glm::dmat3 r(w);
+  out.world = glm::dvec3(w * glm::dvec4(p.local, 1.0));
+  out.slides = p.grazing;
+  out.slide = r * p.d_theta_point;
+  out.eye_gradient = r * p.d_eye_theta;
+  return out;
+}
+
+FrameContours project_anchors(const SolveContext& ctx, int frame, const Pose& pose) {
+  RigData data;
+  forward_kinematics(ctx.model(), pose, data);
+  const CameraView view = ctx.camera().view(frame);
+  FrameContours out(ctx.contours().size());
+  for (size_t c = 0; c < out.size(); ++c)
+    for (const Anchor& a : ctx.anchors_for(static_cast<int>(c), frame).points)
+      out[c].push_back(view.project(place_anchor(ctx.model(), data, view, a).world));
+  return out;
+}
+
+}  // namespace cmocap::solve
