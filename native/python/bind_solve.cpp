@@ -258,7 +258,7 @@ arrays with the rig.)doc")
           return anchor_contour(*rig, pose, camera, frame, points_from_array(points, "points"),
                                 candidates_for(*rig, segment, supersegment), depth);
         }, py::arg("rig"), py::arg("pose"), py::arg("camera"), py::arg("frame"), py::arg("points"),
-        py::arg("segment") = py::none(), py::arg("supersegment") = py::none(), py::arg("depth") = AnchorDepth::Axis, R"doc(
+        py::arg("segment") = py::none(), py::arg("supersegment") = py::none(), py::arg("depth") = AnchorDepth::Outline, R"doc(
 Anchors contour `points` (N, 2) in `frame`, where the rig is aligned in `pose`: each vertex goes to the nearest
 projected segment axis among all segments, one supersegment's or one segment's, on its viewing ray at the
 depth of that axis (AXIS, the paper's rule) or where the ray meets the segment's body surface (SURFACE); or

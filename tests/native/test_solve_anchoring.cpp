@@ -28,7 +28,7 @@ TEST(SolveAnchoring, AnchorsProjectOntoTheContourAndPickTheNearestSegment) {
     std::vector<glm::dvec3> local;
     for (int i = 0; i < 8; ++i) local.push_back({0.04 * (i % 2 ? 1 : -1), 0.15 + 0.07 * i, 0.03});
     const auto contour = project_local(rig, pose, cam, 0, lower, local);
-    const ContourAnchors anchors = anchor_contour(rig, pose, cam, 0, contour, anchor_candidates_all(rig));
+    const ContourAnchors anchors = anchor_contour(rig, pose, cam, 0, contour, anchor_candidates_all(rig), AnchorDepth::Axis);
     ASSERT_EQ(anchors.points.size(), contour.size());
     EXPECT_EQ(anchors.rig, rig_signature(rig));
     RigData data;
@@ -73,7 +73,7 @@ TEST(SolveAnchoring, SurfaceDepthPutsAnchorsOnTheBody) {
   const auto contour = project_local(rig, pose, cam, 0, lower, truth);
   const ContourAnchors surface =
       anchor_contour(rig, pose, cam, 0, contour, anchor_candidates_segment(rig, "lower"), AnchorDepth::Surface);
-  const ContourAnchors axis = anchor_contour(rig, pose, cam, 0, contour, anchor_candidates_segment(rig, "lower"));
+  const ContourAnchors axis = anchor_contour(rig, pose, cam, 0, contour, anchor_candidates_segment(rig, "lower"), AnchorDepth::Axis);
   for (size_t i = 0; i < truth.size(); ++i) {
     EXPECT_LT(glm::length(surface.points[i].local - truth[i]), 1e-6) << i;
     EXPECT_NEAR(axis.points[i].local.z, 0.0, 1e-9) << i;

@@ -41,7 +41,7 @@ def test_anchors_project_onto_the_contour_and_translation_is_recovered(rig):
     cam = camera()
     rest = rig.rest_pose()
     pts = lower_points(rig, rest, cam)
-    anchors = cmocap.anchor_contour(rig, rest, cam, 0, pts)
+    anchors = cmocap.anchor_contour(rig, rest, cam, 0, pts, depth=cmocap.AnchorDepth.AXIS)
     assert list(anchors.segments) == [2] * len(pts)
     contour = cmocap.ContourSetup([anchors], pull=cmocap.PullType.TRANSLATION, name="arm")
     # Frames 0..4: the whole rig slides right 3 px per frame; keys at 0 and 4 hold it still (bad prior).
@@ -60,7 +60,7 @@ def test_solve_frame_follows_a_dragged_point_from_a_warm_start(rig):
     cam = camera()
     rest = rig.rest_pose()
     pts = lower_points(rig, rest, cam)
-    anchors = cmocap.anchor_contour(rig, rest, cam, 0, pts, segment="lower")
+    anchors = cmocap.anchor_contour(rig, rest, cam, 0, pts, segment="lower", depth=cmocap.AnchorDepth.AXIS)
     solver = cmocap.Solver(rig, cam, [cmocap.ContourSetup([anchors], pull=cmocap.PullType.IMAGE_PLANE)])
     # Rotate the contour 20 degrees about lower's head (image y is down: a visual clockwise turn is +Z).
     head = cam.project(rig.axis_endpoints(rest)[2][:1])[0]
@@ -116,3 +116,42 @@ def test_filter_and_interpolation_through_python():
     out, _ = cmocap.filter_motion(flipped, trans, cmocap.FilterSettings())
     assert np.all(np.sum(out[1:, 0] * out[:-1, 0], axis=1) > 0)
     np.testing.assert_allclose(np.abs(np.sum(out[:, 0] * rot[:, 0], axis=1)), 1.0, atol=1e-6)
+
+
+def test_outline_anchors_follow_the_silhouette_as_the_segment_twists(rig):
+    """'lower' is an elliptic cylinder (radii 0.08 / 0.06 in local X / Z, centre z = 0.03) seen down world -Z.
+    Outline anchors made at rest stay on its silhouette when it twists about its axis: their distance from
+    the projected axis is the extreme of the twisted ellipse across the image, found here by dense sampling."""
+    cam = camera()
+    rest = rig.rest_pose()
+    world = rig.forward_kinematics(rest)[2]
+    heights = np.linspace(0.1, 0.7, 8)
+    sides = np.where(np.arange(8) % 2 == 0, 0.08, -0.08)
+    local = np.c_[sides, heights, np.full(8, 0.03), np.ones(8)]
+    contour = cam.project((local @ world.T)[:, :3])
+    anchors = cmocap.anchor_contour(rig, rest, cam, 0, contour, segment="lower")  # OUTLINE by default.
+    assert set(np.abs(anchors.sides)) == {1}
+    np.testing.assert_allclose(anchors.along, heights, atol=1e-6)
+    copy = cmocap.Anchors(rig, 0, anchors.segments, anchors.local, sides=anchors.sides, along=anchors.along)
+    solver = cmocap.Solver(rig, cam, [cmocap.ContourSetup([copy])])
+    np.testing.assert_allclose(solver.project_anchors(0, rest)[0], contour, atol=1e-6)
+
+    twisted = rig.rest_pose()
+    a = np.radians(30.0)
+    rotations = twisted.rotations.copy()
+    rotations[2] = [np.cos(a / 2), 0.0, np.sin(a / 2), 0.0]  # About the segment's own +Y.
+    twisted.rotations = rotations
+    w = rig.forward_kinematics(twisted)[2]
+    th = np.linspace(0, 2 * np.pi, 200001)
+    ellipse = np.c_[0.08 * np.cos(th), np.zeros_like(th), 0.03 + 0.06 * np.sin(th)] @ w[:3, :3].T
+    across = np.cross([0.0, 0.0, -1.0], w[:3, 1])
+    extent = ellipse @ across
+    projected = solver.project_anchors(0, twisted)[0]
+    head_px = cam.project(w[:3, 3][None])[0]
+    across_px = cam.project((w[:3, 3] + across)[None])[0] - head_px
+    offsets = (projected - head_px) @ across_px / np.dot(across_px, across_px)
+    for side, offset in zip(anchors.sides, offsets):
+        assert offset == pytest.approx(extent.max() if offset > 0 else extent.min(), abs=1e-6)
+    assert len({np.sign(o) for o in offsets}) == 2
+    with pytest.raises(ValueError, match="sides"):
+        cmocap.Anchors(rig, 0, anchors.segments, anchors.local, sides=np.full(8, 2.0), along=anchors.along)

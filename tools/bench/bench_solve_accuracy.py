@@ -170,7 +170,7 @@ def outline_points(rig, cm, gt_rot, gt_trans, cam, segment, count):
     return np.stack([cx + sign * rx ** 2 * side[0] / n, t * length, cz + sign * rz ** 2 * side[2] / n], axis=-1)
 
 
-def silhouette_track(rig, cm, cam, gt_rot, gt_trans, segment, count, perspective, samples=1440):
+def silhouette_track(rig, cm, cam, gt_rot, gt_trans, segment, count, perspective, samples=240):
     """(F, N, 2) pixels: per frame, the points of the segment's outline at fixed heights along it, on its two
     sides -- where the viewing ray grazes the swept elliptical surface (normal N = dp/dy x dp/dtheta, from
     finite differences, orthogonal to the ray). Found by a dense scan of the cross-section for sign changes,
@@ -265,6 +265,9 @@ def corrupt(tracks, rng):
 
 
 # ---- one experiment ----
+TRACKS = {}  # Perfect contours per (camera, motion, kind), shared by the perfect and noisy runs.
+
+
 def reprojection_px(cm, solver, rot, trans, frames, perfect):
     """Distances (px) between the solution's projected anchors and the perfect contour points."""
     out = []
@@ -291,12 +294,15 @@ def run_case(cm, rig, cam, perspective, gt_rot, gt_trans, contour_segments, tran
     keys = list(range(0, frames, 10))
     if keys[-1] != frames - 1:
         keys.append(frames - 1)
-    if contour_kind == "material":
-        locals_ = [outline_points(rig, cm, gt_rot, gt_trans, cam, s, points_per_contour) for s in contour_segments]
-        perfect = [project_track(rig, cm, cam, gt_rot, gt_trans, s, loc) for s, loc in zip(contour_segments, locals_)]
-    else:
-        perfect = [silhouette_track(rig, cm, cam, gt_rot, gt_trans, s, points_per_contour, perspective)
-                   for s in contour_segments]
+    key = (id(cam), id(gt_rot), contour_kind)
+    if key not in TRACKS:
+        if contour_kind == "material":
+            locals_ = [outline_points(rig, cm, gt_rot, gt_trans, cam, s, points_per_contour) for s in contour_segments]
+            TRACKS[key] = [project_track(rig, cm, cam, gt_rot, gt_trans, s, loc) for s, loc in zip(contour_segments, locals_)]
+        else:
+            TRACKS[key] = [silhouette_track(rig, cm, cam, gt_rot, gt_trans, s, points_per_contour, perspective)
+                           for s in contour_segments]
+    perfect = TRACKS[key]
     tracks = corrupt(perfect, rng) if noisy else perfect
     names = rig.segment_names
     anchors = {}
@@ -314,8 +320,13 @@ def run_case(cm, rig, cam, perspective, gt_rot, gt_trans, contour_segments, tran
         settings = cm.SolveSettings()
         settings.method = getattr(cm.SolveMethod, solve_method)
         ls = settings.least_squares
+        if ls_options.get("filter_sigma") and solve_method != "INTERPOLATION":
+            settings.filter = True
+            fs = settings.filter_settings
+            fs.sigma_frames = ls_options["filter_sigma"]
+            settings.filter_settings = fs
         for key, value in ls_options.items():
-            if value is not None:
+            if value is not None and key != "filter_sigma":
                 setattr(ls, key, getattr(cm.RobustLoss, value) if key == "loss" else value)
         settings.least_squares = ls
         solver = cm.Solver(rig, cam, setup)
@@ -381,6 +392,7 @@ def main():
                         help="outline: points at fixed heights on each segment's silhouette in every frame (what a "
                              "tracker following the image edge gives); material: surface points on the silhouette "
                              "of frame 0, followed as they turn away")
+    parser.add_argument("--filter-sigma", type=float, help="turn the Gaussian motion filter on (sigma in frames)")
     parser.add_argument("--camera", choices=["orthographic", "perspective"], help="one camera only")
     parser.add_argument("--methods", help="comma-separated substrings of the method names to run")
     parser.add_argument("--diagnose-anchors", action="store_true",
@@ -388,7 +400,7 @@ def main():
                              "with exact anchors (the true material points), at prior weights 10 and 1")
     args = parser.parse_args()
     ls_options = {"prior_weight": args.prior, "smoothness_weight": args.smooth, "loss_scale_px": args.loss_scale,
-                  "loss": args.loss}
+                  "loss": args.loss, "filter_sigma": args.filter_sigma}
     sys.path.insert(0, str(pathlib.Path(args.build) / "addon"))
     from contour_mocap import cmocap as cm
 

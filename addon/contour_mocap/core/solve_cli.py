@@ -111,7 +111,7 @@ def run_job(job: dict, base: pathlib.Path, method: str | None = None) -> poses_f
             pose = cm.Pose(keys.root_translations[k], keys.rotations[k])
             anchors.append(cm.anchor_contour(rig, pose, camera, frame, track[frame - first],
                                              segment=c.get("anchor_segment"), supersegment=c.get("anchor_supersegment"),
-                                             depth=_enum(cm.AnchorDepth, c.get("anchor_depth", "AXIS"), where + ".anchor_depth")))
+                                             depth=_enum(cm.AnchorDepth, c.get("anchor_depth", "OUTLINE"), where + ".anchor_depth")))
         setups.append(cm.ContourSetup(anchors, pull=_enum(cm.PullType, c.get("pull", "IMAGE_PLANE"), where + ".pull"),
                                       scope=_enum(cm.PullScope, c.get("scope", "OWN"), where + ".scope"),
                                       distal_from=c.get("distal_from"), ik_supersegment=c.get("ik_supersegment"),

@@ -23,6 +23,13 @@ PlacedAnchor place_anchor(const RigModel& model, const RigData& data, const Came
   return out;
 }
 
+glm::dvec3 anchor_local(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor) {
+  if (anchor.kind != AnchorKind::Outline) return anchor.local;
+  return outline_point(model.segments[static_cast<size_t>(anchor.segment)], anchor.along, anchor.side,
+                       local_eye(view, data.world[static_cast<size_t>(anchor.segment)]))
+      .local;
+}
+
 FrameContours project_anchors(const SolveContext& ctx, int frame, const Pose& pose) {
   RigData data;
   forward_kinematics(ctx.model(), pose, data);

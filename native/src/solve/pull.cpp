@@ -15,6 +15,7 @@ namespace {
 
 struct PullPoint {
   Anchor anchor;
+  glm::dvec3 local;  // Where the anchor is in its segment's frame this sweep (outline anchors move between sweeps).
   glm::dvec2 target;
 };
 
@@ -43,7 +44,7 @@ FramePlan plan_frame(const SolveContext& ctx, int frame, const FrameContours& co
     for (size_t i = 0; i < contours[c].size(); ++i) {
       const int index = static_cast<int>(plan.points.size());
       const Anchor& a = anchors.points[i];
-      plan.points.push_back({a, contours[c][i]});
+      plan.points.push_back({a, a.local, contours[c][i]});
       if (setup.ik_supersegment >= 0) { ik_points.push_back(index); continue; }
       if (setup.pull == PullType::Translation) { plan.translation.push_back(index); continue; }
       for (int s : ctx.pulled_segments(static_cast<int>(c), a.segment)) {
@@ -64,9 +65,14 @@ FramePlan plan_frame(const SolveContext& ctx, int frame, const FrameContours& co
   return plan;
 }
 
-// Where the anchor is now (an outline anchor follows the outline as the segments turn).
-glm::dvec3 world_of(const SolveContext& ctx, const CameraView& view, const RigData& data, const PullPoint& p) {
-  return place_anchor(ctx.model(), data, view, p.anchor).world;
+glm::dvec3 world_of(const RigData& data, const PullPoint& p) {
+  return glm::dvec3(data.world[static_cast<size_t>(p.anchor.segment)] * glm::dvec4(p.local, 1.0));
+}
+
+// Moves outline anchors to the outline of the current pose; within a sweep they act as material points.
+void refresh_outline_anchors(const SolveContext& ctx, const CameraView& view, const RigData& data, FramePlan& plan) {
+  for (PullPoint& p : plan.points)
+    if (p.anchor.kind == AnchorKind::Outline) p.local = anchor_local(ctx.model(), data, view, p.anchor);
 }
 
 // The contour point lifted to 3D: the point of its viewing ray nearest the anchor's current position.
@@ -76,7 +82,7 @@ glm::dvec3 lifted_target(const CameraView& view, const glm::dvec2& target, const
 }
 
 // theta_s = sum(theta_i r_i^2) / sum(r_i^2) about the group's axis; returns the world axis and angle.
-double group_angle(const SolveContext& ctx, const CameraView& view, const RigData& data, const FramePlan& plan, const RotationGroup& g,
+double group_angle(const CameraView& view, const RigData& data, const FramePlan& plan, const RotationGroup& g,
                    glm::dvec3& axis) {
   const glm::dmat4& w = data.world[static_cast<size_t>(g.segment)];
   const glm::dvec3 origin(w[3]);
@@ -100,7 +106,7 @@ double group_angle(const SolveContext& ctx, const CameraView& view, const RigDat
   double num = 0.0, den = 0.0;
   for (int i : g.points) {
     const PullPoint& p = plan.points[static_cast<size_t>(i)];
-    const glm::dvec3 aw = world_of(ctx, view, data, p);
+    const glm::dvec3 aw = world_of(data, p);
     const glm::dvec3 va = aw - origin, vp = lifted_target(view, p.target, aw) - origin;
     double theta, r2;
     if (g.type == PullType::OutOfPlane) {
@@ -134,10 +140,10 @@ void rotate_segment(const SolveContext& ctx, Pose& pose, RigData& data, int s, c
   update_subtree(ctx, pose, data, s);
 }
 
-double rms(const SolveContext& ctx, const CameraView& view, const RigData& data, const FramePlan& plan) {
+double rms(const CameraView& view, const RigData& data, const FramePlan& plan) {
   double sum = 0.0;
   for (const PullPoint& p : plan.points) {
-    const glm::dvec2 d = view.project(world_of(ctx, view, data, p)) - p.target;
+    const glm::dvec2 d = view.project(world_of(data, p)) - p.target;
     sum += glm::dot(d, d);
   }
   return plan.points.empty() ? 0.0 : std::sqrt(sum / double(plan.points.size()));
@@ -147,30 +153,33 @@ double rms(const SolveContext& ctx, const CameraView& view, const RigData& data,
 
 double anchor_rms_px(const SolveContext& ctx, int frame, const FrameContours& points, const Pose& pose) {
   ctx.check_frame(points, frame);
-  const FramePlan plan = plan_frame(ctx, frame, points);
+  FramePlan plan = plan_frame(ctx, frame, points);
   RigData data;
   forward_kinematics(ctx.model(), pose, data);
-  return rms(ctx, ctx.camera().view(frame), data, plan);
+  const CameraView view = ctx.camera().view(frame);
+  refresh_outline_anchors(ctx, view, data, plan);
+  return rms(view, data, plan);
 }
 
 PullReport pull_frame(const SolveContext& ctx, int frame, const FrameContours& points, Pose& pose,
                       const PullSettings& settings) {
   ctx.check_frame(points, frame);
   check_pose(ctx.model(), pose);
-  const FramePlan plan = plan_frame(ctx, frame, points);
+  FramePlan plan = plan_frame(ctx, frame, points);
   const CameraView view = ctx.camera().view(frame);
   for (auto& q : pose.rotations) q = glm::normalize(q);
   RigData data;
   forward_kinematics(ctx.model(), pose, data);
+  refresh_outline_anchors(ctx, view, data, plan);
   PullReport report;
-  double previous = rms(ctx, view, data, plan);
+  double previous = rms(view, data, plan);
   for (int sweep = 0; sweep < settings.max_sweeps; ++sweep) {
     if (!plan.translation.empty()) {
       glm::dvec2 delta(0.0);
       glm::dvec3 centroid(0.0);
       for (int i : plan.translation) {
         const PullPoint& p = plan.points[static_cast<size_t>(i)];
-        const glm::dvec3 aw = world_of(ctx, view, data, p);
+        const glm::dvec3 aw = world_of(data, p);
         delta += p.target - view.project(aw);
         centroid += aw;
       }
@@ -180,7 +189,7 @@ PullReport pull_frame(const SolveContext& ctx, int frame, const FrameContours& p
     }
     for (const RotationGroup& g : plan.rotations) {
       glm::dvec3 axis;
-      const double angle = group_angle(ctx, view, data, plan, g, axis);
+      const double angle = group_angle(view, data, plan, g, axis);
       if (angle != 0.0 && std::isfinite(angle)) rotate_segment(ctx, pose, data, g.segment, axis, angle);
     }
     for (size_t k = 0; k < plan.ik.size(); ++k) {
@@ -189,7 +198,7 @@ PullReport pull_frame(const SolveContext& ctx, int frame, const FrameContours& p
       glm::dvec3 shift(0.0);
       for (int i : plan.ik[k]) {
         const PullPoint& p = plan.points[static_cast<size_t>(i)];
-        const glm::dvec3 aw = world_of(ctx, view, data, p);
+        const glm::dvec3 aw = world_of(data, p);
         shift += lifted_target(view, p.target, aw) - aw;
       }
       shift /= double(plan.ik[k].size());
@@ -200,7 +209,8 @@ PullReport pull_frame(const SolveContext& ctx, int frame, const FrameContours& p
       update_subtree(ctx, pose, data, chain.segments.front());
     }
     report.sweeps = sweep + 1;
-    const double now = rms(ctx, view, data, plan);
+    refresh_outline_anchors(ctx, view, data, plan);
+    const double now = rms(view, data, plan);
     const bool converged = std::abs(previous - now) < settings.tolerance_px;
     previous = now;
     if (converged) break;

@@ -61,6 +61,6 @@ enum class AnchorDepth {
 // that segment's outline (the vertex's offset from the outline, noise in a tracked contour, is dropped).
 ContourAnchors anchor_contour(const RigModel& model, const Pose& pose, const Camera& camera, int frame,
                               const std::vector<glm::dvec2>& points, const std::vector<int>& candidates,
-                              AnchorDepth depth = AnchorDepth::Axis);
+                              AnchorDepth depth = AnchorDepth::Outline);
 
 }  // namespace cmocap::solve

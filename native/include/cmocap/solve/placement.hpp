@@ -21,6 +21,9 @@ struct PlacedAnchor {
 // `data` holds the world transforms of the pose (forward_kinematics).
 PlacedAnchor place_anchor(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor);
 
+// Only the position, in the anchor's segment frame.
+glm::dvec3 anchor_local(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor);
+
 // The image positions of every contour's anchors of `frame` in `pose` (one list per contour).
 FrameContours project_anchors(const SolveContext& ctx, int frame, const Pose& pose);
 
