@@ -308,7 +308,10 @@ the choice for contours that track the body's edge (segments without shape fall 
       .def_readwrite("loss", &LeastSquaresSettings::loss).def_readwrite("loss_scale_px", &LeastSquaresSettings::loss_scale_px)
       .def_readwrite("tolerance", &LeastSquaresSettings::tolerance)
       .def_readwrite("solve_root_translation", &LeastSquaresSettings::solve_root_translation)
-      .def_readwrite("distribute_supersegments", &LeastSquaresSettings::distribute_supersegments);
+      .def_readwrite("distribute_supersegments", &LeastSquaresSettings::distribute_supersegments)
+      .def_readwrite("adapt_prior_to_noise", &LeastSquaresSettings::adapt_prior_to_noise)
+      .def_readwrite("prior_deviation_rad", &LeastSquaresSettings::prior_deviation_rad)
+      .def_readwrite("min_adapted_weight", &LeastSquaresSettings::min_adapted_weight);
   py::class_<FilterSettings>(m, "FilterSettings").def(py::init<>())
       .def_readwrite("kind", &FilterSettings::kind).def_readwrite("sigma_frames", &FilterSettings::sigma_frames)
       .def_readwrite("cutoff", &FilterSettings::cutoff).def_readwrite("rotations", &FilterSettings::rotations)

@@ -394,13 +394,15 @@ def main():
                              "of frame 0, followed as they turn away")
     parser.add_argument("--filter-sigma", type=float, help="turn the Gaussian motion filter on (sigma in frames)")
     parser.add_argument("--camera", choices=["orthographic", "perspective"], help="one camera only")
-    parser.add_argument("--methods", help="comma-separated substrings of the method names to run")
+    parser.add_argument("--methods", help="semicolon-separated substrings of the method names to run")
+    parser.add_argument("--fixed-prior", action="store_true", help="least squares: no noise-adapted prior weights")
     parser.add_argument("--diagnose-anchors", action="store_true",
                         help="horse walk, orthographic, perfect contours: least squares with the paper's anchors and "
                              "with exact anchors (the true material points), at prior weights 10 and 1")
     args = parser.parse_args()
     ls_options = {"prior_weight": args.prior, "smoothness_weight": args.smooth, "loss_scale_px": args.loss_scale,
-                  "loss": args.loss, "filter_sigma": args.filter_sigma}
+                  "loss": args.loss, "filter_sigma": args.filter_sigma,
+                  "adapt_prior_to_noise": False if args.fixed_prior else None}
     sys.path.insert(0, str(pathlib.Path(args.build) / "addon"))
     from contour_mocap import cmocap as cm
 
@@ -427,7 +429,7 @@ def main():
         print("../shared absent: the CMU case is skipped")
     rng = np.random.default_rng(0)
     kinds = ("outline", "material") if args.contours == "both" else (args.contours,)
-    methods = {m: METHODS[m] for m in METHODS if not args.methods or any(k in m for k in args.methods.split(","))}
+    methods = {m: METHODS[m] for m in METHODS if not args.methods or any(k in m for k in args.methods.split(";"))}
     print("| motion | camera | contours | method | mean deg | p95 deg | mean px | p95 px | frames/s |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, rig, rot, trans, contour_names, side, distance in cases:

@@ -11,6 +11,7 @@
 #include "cmocap/rig/supersegments.hpp"
 #include "cmocap/solve/key_frames.hpp"
 #include "cmocap/solve/least_squares.hpp"
+#include "cmocap/solve/placement.hpp"
 #include "cmocap/solve/pull.hpp"
 
 namespace cmocap::solve {
@@ -54,24 +55,18 @@ Pose solve_frame(const SolveContext& ctx, int frame, const FrameContours& points
   return pose;
 }
 
-Motion solve_motion(const SolveContext& ctx, const std::vector<int>& key_frames, const Motion& key_poses,
-                    int first_frame, const std::vector<FrameContours>& frames, const SolveSettings& settings,
-                    SolveStats* stats) {
-  const RigModel& model = ctx.model();
-  if (key_poses.segment_count != model.segment_count())
-    throw InvalidArgument("solve: key poses have " + std::to_string(key_poses.segment_count) +
-                          " segments, the rig " + std::to_string(model.segment_count()));
+namespace {
+
+// One pass over the clip: frames in time order; each non-key frame starts from the previous solution moved by
+// the change in the interpolation (a warm start that keeps what the contours taught the previous frame).
+Motion solve_pass(const SolveContext& ctx, const std::vector<int>& key_frames, const Motion& prior, int first_frame,
+                  const std::vector<FrameContours>& frames, const SolveSettings& settings, SolveStats* stats) {
   const int count = static_cast<int>(frames.size());
-  for (int f = 0; f < count; ++f) ctx.check_frame(frames[static_cast<size_t>(f)], first_frame + f);
-  Motion prior = interpolate_key_frames(key_frames, key_poses, first_frame, count, settings.interpolation);
-  enforce_limits(model, prior);
   Motion out = prior;
   if (stats) {
     stats->rms_px.assign(static_cast<size_t>(count), 0.0);
     stats->iterations.assign(static_cast<size_t>(count), 0);
   }
-  // Frames in time order; each non-key frame starts from the previous solution moved by the change in the
-  // interpolation (a warm start that keeps what the contours taught the previous frame).
   for (int f = 0; f < count; ++f) {
     const int frame = first_frame + f;
     const bool is_key = std::binary_search(key_frames.begin(), key_frames.end(), frame);
@@ -95,6 +90,56 @@ Motion solve_motion(const SolveContext& ctx, const std::vector<int>& key_frames,
       rms = anchor_rms_px(ctx, frame, frames[static_cast<size_t>(f)], solved);
     set_pose(out, f, solved);
     if (stats) stats->rms_px[static_cast<size_t>(f)] = rms;
+  }
+  return out;
+}
+
+// The contours' noise (px per axis) from a solved clip: the median distance between contour points and their
+// projected anchors over the non-key frames, over the median of a 2D unit Gaussian's radius (sqrt(2 ln 2)).
+double residual_noise_px(const SolveContext& ctx, const std::vector<int>& key_frames, const Motion& motion,
+                         int first_frame, const std::vector<FrameContours>& frames) {
+  std::vector<double> errors;
+  for (int f = 0; f < motion.frame_count; ++f) {
+    const int frame = first_frame + f;
+    if (std::binary_search(key_frames.begin(), key_frames.end(), frame)) continue;
+    const FrameContours projected = project_anchors(ctx, frame, pose_at(motion, f));
+    for (size_t c = 0; c < projected.size(); ++c)
+      for (size_t i = 0; i < projected[c].size(); ++i)
+        errors.push_back(glm::length(projected[c][i] - frames[static_cast<size_t>(f)][c][i]));
+  }
+  if (errors.empty()) return 0.0;
+  auto mid = errors.begin() + static_cast<long>(errors.size() / 2);
+  std::nth_element(errors.begin(), mid, errors.end());
+  return *mid / std::sqrt(2.0 * std::log(2.0));
+}
+
+}  // namespace
+
+Motion solve_motion(const SolveContext& ctx, const std::vector<int>& key_frames, const Motion& key_poses,
+                    int first_frame, const std::vector<FrameContours>& frames, const SolveSettings& settings,
+                    SolveStats* stats) {
+  const RigModel& model = ctx.model();
+  if (key_poses.segment_count != model.segment_count())
+    throw InvalidArgument("solve: key poses have " + std::to_string(key_poses.segment_count) +
+                          " segments, the rig " + std::to_string(model.segment_count()));
+  const LeastSquaresSettings& ls = settings.least_squares;
+  if (settings.method == SolveMethod::LeastSquares && ls.adapt_prior_to_noise &&
+      (!(ls.prior_deviation_rad > 0.0) || !std::isfinite(ls.prior_deviation_rad) || !(ls.min_adapted_weight >= 0.0) ||
+       !std::isfinite(ls.min_adapted_weight)))
+    throw InvalidArgument("least squares: prior_deviation_rad must be > 0 and min_adapted_weight >= 0");
+  const int count = static_cast<int>(frames.size());
+  for (int f = 0; f < count; ++f) ctx.check_frame(frames[static_cast<size_t>(f)], first_frame + f);
+  Motion prior = interpolate_key_frames(key_frames, key_poses, first_frame, count, settings.interpolation);
+  enforce_limits(model, prior);
+  Motion out = solve_pass(ctx, key_frames, prior, first_frame, frames, settings, stats);
+  if (settings.method == SolveMethod::LeastSquares && ls.adapt_prior_to_noise) {
+    const double noise = residual_noise_px(ctx, key_frames, out, first_frame, frames);
+    const double weight = std::max(noise / ls.prior_deviation_rad, ls.min_adapted_weight);
+    SolveSettings adapted = settings;
+    LeastSquaresSettings& a = adapted.least_squares;
+    a.translation_prior_weight = ls.prior_weight > 0.0 ? ls.translation_prior_weight * weight / ls.prior_weight : weight;
+    a.prior_weight = a.smoothness_weight = weight;
+    out = solve_pass(ctx, key_frames, prior, first_frame, frames, adapted, stats);
   }
   if (settings.foot_contact.enabled) clean_up_foot_contacts(model, out, settings.foot_contact);
   if (settings.filter) filter_motion(out, settings.filter_settings);

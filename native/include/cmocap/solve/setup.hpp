@@ -64,6 +64,14 @@ struct LeastSquaresSettings {
   // Supersegments in "distribute" mode (back, neck, tail) move as one: a single rotation shared among their
   // joints by weight (paper section 3), 3 parameters instead of 3 per joint.
   bool distribute_supersegments = true;
+  // Clip solve only: solve once, estimate the contours' noise from the residuals (robust: the median point
+  // error), then solve again with prior and smoothness weights set to noise / prior_deviation_rad (the weights
+  // of a Gaussian prior whose rotations deviate by prior_deviation_rad from the interpolation), at least
+  // min_adapted_weight. The translation prior keeps its ratio to the prior weight. Perfect contours then lean
+  // on the contours, noisy ones on the key frames.
+  bool adapt_prior_to_noise = true;
+  double prior_deviation_rad = 0.04;
+  double min_adapted_weight = 1.0;
 };
 
 struct FootContactSettings {
