@@ -12,6 +12,7 @@
 #include "cmocap/rig/limits.hpp"
 #include "cmocap/rig/rig_io.hpp"
 #include "cmocap/solve/least_squares.hpp"
+#include "cmocap/solve/placement.hpp"
 #include "cmocap/solve/pull.hpp"
 #include "cmocap/solve/rotations.hpp"
 
@@ -56,8 +57,9 @@ struct Scene {
 };
 
 // `count` contours of `per_contour` points on the listed segments; the truth is the rest pose with each of
-// those segments turned by about 5 degrees, the start (and prior) the rest pose.
-Scene make_scene(int count, int per_contour) {
+// those segments turned by about 5 degrees, the start (and prior) the rest pose. Anchors are material points,
+// or (`outline`) outline anchors at the same heights on alternate sides for segments with a shape.
+Scene make_scene(int count, int per_contour, bool outline = false) {
   const RigModel& rig = horse();
   Scene scene;
   std::mt19937 rng(1);
@@ -80,9 +82,14 @@ Scene make_scene(int count, int per_contour) {
     std::vector<glm::dvec2> pts;
     const double len = rig.segments[static_cast<size_t>(s)].length;
     for (int i = 0; i < per_contour; ++i) {
-      const glm::dvec3 local((i % 2 ? 0.04 : -0.04), len * (i + 0.5) / per_contour, 0.02);
-      anchors.points.push_back({s, local});
-      pts.push_back(view.project(glm::dvec3(data.world[static_cast<size_t>(s)] * glm::dvec4(local, 1.0))));
+      Anchor a{s, glm::dvec3((i % 2 ? 0.04 : -0.04), len * (i + 0.5) / per_contour, 0.02)};
+      if (outline && !rig.segments[static_cast<size_t>(s)].shape.empty()) {
+        a.kind = AnchorKind::Outline;
+        a.along = a.local.y;
+        a.side = i % 2 ? 1 : -1;
+      }
+      anchors.points.push_back(a);
+      pts.push_back(view.project(place_anchor(rig, data, view, a).world));
     }
     setup.anchors.push_back(anchors);
     scene.contours.push_back(setup);
@@ -102,8 +109,8 @@ void BM_ForwardKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematics);
 
-void BM_Pull(benchmark::State& state) {
-  const Scene scene = make_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+void pull(benchmark::State& state, bool outline) {
+  const Scene scene = make_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), outline);
   const SolveContext ctx(horse(), scene.camera, scene.contours);
   double rms = 0.0;
   for (auto _ : state) {
@@ -113,11 +120,12 @@ void BM_Pull(benchmark::State& state) {
   state.counters["frames/s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rms_px"] = rms;
 }
+void BM_Pull(benchmark::State& state) { pull(state, false); }
 BENCHMARK(BM_Pull)->Args({20, 30})->Args({20, 5})->Args({20, 15})->Args({20, 60})->Args({5, 30})->Args({10, 30})->Args({40, 30})
     ->Unit(benchmark::kMicrosecond);
 
-void least_squares(benchmark::State& state, bool distribute) {
-  const Scene scene = make_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+void least_squares(benchmark::State& state, bool distribute, bool outline = false) {
+  const Scene scene = make_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), outline);
   const SolveContext ctx(horse(), scene.camera, scene.contours);
   LeastSquaresSettings settings;
   settings.distribute_supersegments = distribute;
@@ -141,6 +149,13 @@ BENCHMARK(BM_LeastSquares)->Args({20, 30})->Args({20, 5})->Args({20, 15})->Args(
 // Every joint its own parameters (no distribute blocks): 3 per active segment.
 void BM_LeastSquaresPerJoint(benchmark::State& state) { least_squares(state, false); }
 BENCHMARK(BM_LeastSquaresPerJoint)->Args({20, 30})->Unit(benchmark::kMicrosecond);
+
+// Outline anchors (the default anchoring): each anchor's outline point is found again in every evaluation.
+void BM_PullOutline(benchmark::State& state) { pull(state, true); }
+BENCHMARK(BM_PullOutline)->Args({20, 30})->Args({20, 5})->Args({20, 60})->Args({40, 30})->Unit(benchmark::kMicrosecond);
+void BM_LeastSquaresOutline(benchmark::State& state) { least_squares(state, true, true); }
+BENCHMARK(BM_LeastSquaresOutline)->Args({20, 30})->Args({20, 5})->Args({20, 60})->Args({40, 30})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -87,7 +87,8 @@ OutlinePoint outline_point(const Segment& segment, double y, int side, const Loc
   // Newton on the tapered surface's grazing condition g = w . N = 0 (dg/dtheta = w . dN/dtheta since
   // dw/dtheta = dp/dtheta is orthogonal to N). Kept at the start if it would leave the side.
   SurfaceTerms t = surface_terms(s, y, theta);
-  if (out.grazing) {
+  const bool tapered = s.d_center != glm::dvec2(0.0) || s.d_radius != glm::dvec2(0.0);
+  if (out.grazing && tapered) {
     double th = theta;
     SurfaceTerms u = t;
     for (int it = 0; it < 8; ++it) {
@@ -97,7 +98,7 @@ OutlinePoint outline_point(const Segment& segment, double y, int side, const Loc
       const double step = std::clamp(g / dg, -0.5, 0.5);
       th -= step;
       u = surface_terms(s, y, th);
-      if (std::abs(step) < 1e-13) break;
+      if (std::abs(step) < 1e-12) break;
     }
     if (std::isfinite(th) && side_measure(u.n, view_at(eye, u.p)) * side > 0.0) theta = th, t = u;
   }
