@@ -102,17 +102,23 @@ class Camera:
     def project(self, points: ArrayLike, frame: int = 0) -> np.ndarray: ...  # (N, 3) -> (N, 2)
 
 class Anchors:
-    def __init__(self, rig: Rig, frame: int, segments: ArrayLike, local: ArrayLike) -> None: ...
+    def __init__(self, rig: Rig, frame: int, segments: ArrayLike, local: ArrayLike,
+                 sides: Optional[ArrayLike] = None, along: Optional[ArrayLike] = None) -> None: ...
     frame: int
     @property
     def segments(self) -> np.ndarray: ...  # (N,) int
     @property
     def local(self) -> np.ndarray: ...  # (N, 3)
+    @property
+    def sides(self) -> np.ndarray: ...  # (N,) int: +1 / -1 outline anchor, 0 fixed
+    @property
+    def along(self) -> np.ndarray: ...  # (N,) outline anchors' height along the segment
     def __len__(self) -> int: ...
 
 class AnchorDepth(enum.Enum):
     AXIS = ...
     SURFACE = ...
+    OUTLINE = ...  # the default
 
 def anchor_contour(rig: Rig, pose: Pose, camera: Camera, frame: int, points: ArrayLike,
                    segment: Optional[str] = None, supersegment: Optional[str] = None,
@@ -174,6 +180,9 @@ class LeastSquaresSettings:
     tolerance: float
     solve_root_translation: bool
     distribute_supersegments: bool
+    adapt_prior_to_noise: bool
+    prior_deviation_rad: float
+    min_adapted_weight: float
 
 class FilterSettings:
     kind: FilterKind
@@ -207,6 +216,7 @@ class Solver:
     def solve_frame(self, frame: int, points: list[ArrayLike], start: Pose, prior: Pose,
                     previous: Optional[Pose] = None, settings: SolveSettings = ...) -> tuple[Pose, float]: ...
     def anchor_rms(self, frame: int, points: list[ArrayLike], pose: Pose) -> float: ...
+    def project_anchors(self, frame: int, pose: Pose) -> list[np.ndarray]: ...  # one (N_c, 2) per contour
 
 def solve_motion(rig: Rig, camera: Camera, contours: list[ContourSetup], key_frames: list[int],
                  key_rotations: ArrayLike, key_translations: ArrayLike, first_frame: int, points: list[ArrayLike],

@@ -2,6 +2,8 @@
 // Shared fixtures for the solve tests: the small arm rig in tests/data/solve, cameras, and contours made by
 // projecting known points of the segments.
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -11,6 +13,7 @@
 #include "cmocap/rig/rig_io.hpp"
 #include "cmocap/solve/anchoring.hpp"
 #include "cmocap/solve/camera.hpp"
+#include "cmocap/solve/least_squares.hpp"
 #include "cmocap/solve/rotations.hpp"
 #include "cmocap/solve/setup.hpp"
 
@@ -62,6 +65,33 @@ inline cmocap::solve::ContourAnchors exact_anchors(const cmocap::RigModel& model
   a.rig = cmocap::solve::rig_signature(model);
   for (const auto& p : local) a.points.push_back({s, p});
   return a;
+}
+
+// The largest difference (relative to max(1, |analytic|)) between the least-squares Jacobian at `pose` and
+// central differences of its residuals along every parameter column.
+inline double worst_jacobian_error(const cmocap::solve::SolveContext& ctx, const cmocap::solve::FrameContours& points,
+                                   const cmocap::Pose& prior, const cmocap::Pose* previous, const cmocap::Pose& pose,
+                                   const cmocap::solve::LeastSquaresSettings& s) {
+  using namespace cmocap::solve;
+  const Linearisation lin = least_squares_linearise(ctx, 0, points, prior, previous, pose, s);
+  const size_t rows = lin.residuals.size(), cols = static_cast<size_t>(lin.cols);
+  double worst = 0.0;
+  for (size_t c = 0; c < cols; ++c) {
+    std::vector<double> step(cols, 0.0);
+    const double h = 1e-6;
+    cmocap::Pose plus = pose, minus = pose;
+    step[c] = h;
+    least_squares_retract(lin, s, step, plus);
+    step[c] = -h;
+    least_squares_retract(lin, s, step, minus);
+    const auto rp = least_squares_linearise(ctx, 0, points, prior, previous, plus, s).residuals;
+    const auto rm = least_squares_linearise(ctx, 0, points, prior, previous, minus, s).residuals;
+    for (size_t r = 0; r < rows; ++r) {
+      const double fd = (rp[r] - rm[r]) / (2 * h), an = lin.jacobian[r * cols + c];
+      worst = std::max(worst, std::abs(fd - an) / std::max(1.0, std::abs(an)));
+    }
+  }
+  return worst;
 }
 
 }  // namespace solve_test

@@ -72,27 +72,9 @@ TEST(SolveLeastSquares, AnalyticJacobianMatchesFiniteDifferences) {
     s.prior_weight = 3.0;
     s.smoothness_weight = 1.5;
     const Linearisation lin = least_squares_linearise(ctx, 0, points, prior, &previous, pose, s);
-    const size_t rows = lin.residuals.size(), cols = static_cast<size_t>(lin.cols);
     const bool shared = rig.supersegments[1].mode == SupersegmentMode::Distribute;
-    ASSERT_EQ(cols, 3u + 3u * rig.segment_count() - (shared ? 3u : 0u));
-    double worst = 0.0;
-    for (size_t c = 0; c < cols; ++c) {
-      std::vector<double> step(cols, 0.0);
-      const double h = 1e-6;
-      Pose plus = pose, minus = pose;
-      step[c] = h;
-      least_squares_retract(lin, s, step, plus);
-      step[c] = -h;
-      least_squares_retract(lin, s, step, minus);
-      const auto rp = least_squares_linearise(ctx, 0, points, prior, &previous, plus, s).residuals;
-      const auto rm = least_squares_linearise(ctx, 0, points, prior, &previous, minus, s).residuals;
-      for (size_t r = 0; r < rows; ++r) {
-        const double fd = (rp[r] - rm[r]) / (2 * h);
-        const double an = lin.jacobian[r * cols + c];
-        worst = std::max(worst, std::abs(fd - an) / std::max(1.0, std::abs(an)));
-      }
-    }
-    EXPECT_LT(worst, 1e-5);
+    ASSERT_EQ(static_cast<size_t>(lin.cols), 3u + 3u * rig.segment_count() - (shared ? 3u : 0u));
+    EXPECT_LT(worst_jacobian_error(ctx, points, prior, &previous, pose, s), 1e-5);
   }
 }
 

@@ -187,25 +187,7 @@ TEST(SolveOutline, SlidingAnchorJacobianMatchesFiniteDifferences) {
       LeastSquaresSettings s;
       s.loss = RobustLoss::None;
       s.prior_weight = 2.0;
-      const Linearisation lin = least_squares_linearise(ctx, 0, points, prior, nullptr, pose, s);
-      const size_t rows = lin.residuals.size(), cols = static_cast<size_t>(lin.cols);
-      double worst = 0.0;
-      for (size_t c = 0; c < cols; ++c) {
-        std::vector<double> step(cols, 0.0);
-        const double h = 1e-6;
-        Pose plus = pose, minus = pose;
-        step[c] = h;
-        least_squares_retract(lin, s, step, plus);
-        step[c] = -h;
-        least_squares_retract(lin, s, step, minus);
-        const auto rp = least_squares_linearise(ctx, 0, points, prior, nullptr, plus, s).residuals;
-        const auto rm = least_squares_linearise(ctx, 0, points, prior, nullptr, minus, s).residuals;
-        for (size_t r = 0; r < rows; ++r) {
-          const double fd = (rp[r] - rm[r]) / (2 * h), an = lin.jacobian[r * cols + c];
-          worst = std::max(worst, std::abs(fd - an) / std::max(1.0, std::abs(an)));
-        }
-      }
-      EXPECT_LT(worst, 1e-5);
+      EXPECT_LT(worst_jacobian_error(ctx, points, prior, nullptr, pose, s), 1e-5);
     }
 }
 
