@@ -42,6 +42,15 @@ def geodesic_deg(a, b):
     return np.degrees(2 * np.arccos(np.clip(d, 0.0, 1.0)))
 
 
+def swing_deg(a, b):
+    """The angle of the swing part of a^-1 b about the segment's +Y (the error without twist about its axis)."""
+    e = qmul(a * np.array([1.0, -1.0, -1.0, -1.0]), b)
+    twist = e * np.array([1.0, 0.0, 1.0, 0.0])
+    twist /= np.linalg.norm(twist, axis=-1, keepdims=True) + 1e-300
+    swing = qmul(e, twist * np.array([1.0, -1.0, -1.0, -1.0]))
+    return np.degrees(2 * np.arccos(np.clip(np.abs(swing[..., 0]), 0.0, 1.0)))
+
+
 def euler_xyz(angles):
     """Blender's XYZ order: R = Rz Ry Rx."""
     x, y, z = np.moveaxis(angles, -1, 0)
@@ -335,7 +344,9 @@ def run_case(cm, rig, cam, perspective, gt_rot, gt_trans, contour_segments, tran
         elapsed = time.perf_counter() - start
         ang = geodesic_deg(rot[non_key][:, seg], gt_rot[non_key][:, seg]).ravel()
         px = reprojection_px(cm, solver, rot, trans, non_key, perfect)
+        swing = swing_deg(gt_rot[non_key][:, seg], rot[non_key][:, seg]).ravel()
         results[method] = dict(mean_deg=float(ang.mean()), p95_deg=float(np.percentile(ang, 95)),
+                               swing_deg=float(swing.mean()),
                                mean_px=float(px.mean()), p95_px=float(np.percentile(px, 95)),
                                fps=frames / elapsed)
     return results
@@ -395,6 +406,8 @@ def main():
     parser.add_argument("--filter-sigma", type=float, help="turn the Gaussian motion filter on (sigma in frames)")
     parser.add_argument("--camera", choices=["orthographic", "perspective"], help="one camera only")
     parser.add_argument("--methods", help="semicolon-separated substrings of the method names to run")
+    parser.add_argument("--prior-deviation", type=float, help="least squares prior_deviation_rad (noise-adapted prior)")
+    parser.add_argument("--min-weight", type=float, help="least squares min_adapted_weight")
     parser.add_argument("--fixed-prior", action="store_true", help="least squares: no noise-adapted prior weights")
     parser.add_argument("--diagnose-anchors", action="store_true",
                         help="horse walk, orthographic, perfect contours: least squares with the paper's anchors and "
@@ -402,7 +415,8 @@ def main():
     args = parser.parse_args()
     ls_options = {"prior_weight": args.prior, "smoothness_weight": args.smooth, "loss_scale_px": args.loss_scale,
                   "loss": args.loss, "filter_sigma": args.filter_sigma,
-                  "adapt_prior_to_noise": False if args.fixed_prior else None}
+                  "adapt_prior_to_noise": False if args.fixed_prior else None,
+                  "prior_deviation_rad": args.prior_deviation, "min_adapted_weight": args.min_weight}
     sys.path.insert(0, str(pathlib.Path(args.build) / "addon"))
     from contour_mocap import cmocap as cm
 
@@ -421,17 +435,18 @@ def main():
         rot, trans = bvh_motion(human, args.frames * 2)
         side = np.array([0.6, -0.8, 0.15]) / np.linalg.norm([0.6, -0.8, 0.15])
         cases.append(("human CMU 131_02 (30 fps)", human, rot, trans, HUMAN_CONTOURS, side, 7.0))
-        # The recording breaks the human rig's limits in places (elbows, wrists, neck, toes): the same motion
-        # projected onto the limits shows the solve apart from that mismatch.
+        # Where the recording breaks the human rig's limits, the same motion projected onto the limits shows the
+        # solve apart from that mismatch (rigs/human.json now covers the whole recording: the case is skipped).
         inside = np.array([[human.project_to_limit(s, q) for s, q in enumerate(frame)] for frame in rot])
-        cases.append(("human CMU 131_02, projected onto the rig's limits", human, inside, trans, HUMAN_CONTOURS, side, 7.0))
+        if not np.allclose(np.abs(np.sum(inside * rot, axis=-1)), 1.0):
+            cases.append(("human CMU 131_02, projected onto the rig's limits", human, inside, trans, HUMAN_CONTOURS, side, 7.0))
     else:
         print("../shared absent: the CMU case is skipped")
     rng = np.random.default_rng(0)
     kinds = ("outline", "material") if args.contours == "both" else (args.contours,)
     methods = {m: METHODS[m] for m in METHODS if not args.methods or any(k in m for k in args.methods.split(";"))}
-    print("| motion | camera | contours | method | mean deg | p95 deg | mean px | p95 px | frames/s |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| motion | camera | contours | method | mean deg | p95 deg | mean px | p95 px | mean deg without twist | frames/s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name, rig, rot, trans, contour_names, side, distance in cases:
         segs = [rig.index(n) for n in contour_names]
         outside = sum(not rig.within_limit(s, q) for f in range(len(rot)) for s, q in enumerate(rot[f]))
@@ -450,7 +465,7 @@ def main():
                     for method in methods:
                         r = res[method]
                         print(f"| {name} | {cam_name} | {label} | {method} | {r['mean_deg']:.2f} | {r['p95_deg']:.2f} | "
-                              f"{r['mean_px']:.2f} | {r['p95_px']:.2f} | {r['fps']:.0f} |", flush=True)
+                              f"{r['mean_px']:.2f} | {r['p95_px']:.2f} | {r['swing_deg']:.2f} | {r['fps']:.0f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -134,7 +134,14 @@ Motion solve_motion(const SolveContext& ctx, const std::vector<int>& key_frames,
   Motion out = solve_pass(ctx, key_frames, prior, first_frame, frames, settings, stats);
   if (settings.method == SolveMethod::LeastSquares && ls.adapt_prior_to_noise) {
     const double noise = residual_noise_px(ctx, key_frames, out, first_frame, frames);
-    const double weight = std::max(noise / ls.prior_deviation_rad, ls.min_adapted_weight);
+    // Fixed anchors made by anchoring carry a depth error the residuals cannot show (it lies along the rays):
+    // their solves keep at least the given prior weight. Outline anchors model the contours exactly.
+    bool all_outline = true;
+    for (const ContourSetup& c : ctx.contours())
+      for (const ContourAnchors& set : c.anchors)
+        for (const Anchor& a : set.points) all_outline = all_outline && a.kind == AnchorKind::Outline;
+    const double floor = all_outline ? ls.min_adapted_weight : std::max(ls.min_adapted_weight, ls.prior_weight);
+    const double weight = std::max(noise / ls.prior_deviation_rad, floor);
     SolveSettings adapted = settings;
     LeastSquaresSettings& a = adapted.least_squares;
     a.translation_prior_weight = ls.prior_weight > 0.0 ? ls.translation_prior_weight * weight / ls.prior_weight : weight;

@@ -67,8 +67,9 @@ struct LeastSquaresSettings {
   // Clip solve only: solve once, estimate the contours' noise from the residuals (robust: the median point
   // error), then solve again with prior and smoothness weights set to noise / prior_deviation_rad (the weights
   // of a Gaussian prior whose rotations deviate by prior_deviation_rad from the interpolation), at least
-  // min_adapted_weight. The translation prior keeps its ratio to the prior weight. Perfect contours then lean
-  // on the contours, noisy ones on the key frames.
+  // min_adapted_weight (and at least prior_weight when any anchor is fixed: their depth error is invisible in
+  // the residuals). The translation prior keeps its ratio to the prior weight. Perfect contours then lean on
+  // the contours, noisy ones on the key frames.
   bool adapt_prior_to_noise = true;
   double prior_deviation_rad = 0.04;
   double min_adapted_weight = 1.0;
