@@ -59,7 +59,7 @@ struct Scene {
 // `count` contours of `per_contour` points on the listed segments; the truth is the rest pose with each of
 // those segments turned by about 5 degrees, the start (and prior) the rest pose. Anchors are material points,
 // or (`outline`) outline anchors at the same heights on alternate sides for segments with a shape.
-Scene make_scene(int count, int per_contour, bool outline = false) {
+Scene make_scene(int count, int per_contour, bool outline = false, PullScope scope = PullScope::Own) {
   const RigModel& rig = horse();
   Scene scene;
   std::mt19937 rng(1);
@@ -77,6 +77,7 @@ Scene make_scene(int count, int per_contour, bool outline = false) {
     const int s = rig.segment_index(kContourSegments[c % 40]);
     ContourSetup setup;
     setup.pull = c == 0 ? PullType::Translation : PullType::ImagePlane;
+    setup.scope = scope;
     ContourAnchors anchors;
     anchors.rig = rig_signature(rig);
     std::vector<glm::dvec2> pts;
@@ -109,8 +110,8 @@ void BM_ForwardKinematics(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardKinematics);
 
-void pull(benchmark::State& state, bool outline) {
-  const Scene scene = make_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), outline);
+void pull(benchmark::State& state, bool outline, PullScope scope = PullScope::Own) {
+  const Scene scene = make_scene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), outline, scope);
   const SolveContext ctx(horse(), scene.camera, scene.contours);
   double rms = 0.0;
   for (auto _ : state) {
@@ -153,6 +154,10 @@ BENCHMARK(BM_LeastSquaresPerJoint)->Args({20, 30})->Unit(benchmark::kMicrosecond
 // Outline anchors (the default anchoring): each anchor's outline point is found again in every evaluation.
 void BM_PullOutline(benchmark::State& state) { pull(state, true); }
 BENCHMARK(BM_PullOutline)->Args({20, 30})->Args({20, 5})->Args({20, 60})->Args({40, 30})->Unit(benchmark::kMicrosecond);
+// Outline anchors, every contour turning all segments from the root down to its own (the accuracy benchmark's
+// pull setup).
+void BM_PullOutlineDistal(benchmark::State& state) { pull(state, true, PullScope::Distal); }
+BENCHMARK(BM_PullOutlineDistal)->Args({20, 30})->Args({20, 5})->Args({20, 60})->Args({40, 30})->Unit(benchmark::kMicrosecond);
 void BM_LeastSquaresOutline(benchmark::State& state) { least_squares(state, true, true); }
 BENCHMARK(BM_LeastSquaresOutline)->Args({20, 30})->Args({20, 5})->Args({20, 60})->Args({40, 30})
     ->Unit(benchmark::kMicrosecond);

@@ -324,8 +324,12 @@ def run_case(cm, rig, cam, perspective, gt_rot, gt_trans, contour_segments, tran
     results = {}
     for method, (solve_method, depth) in methods.items():
         pull = solve_method == "PULL"
+        # The pull: the root's contour translates, the others turn every segment from the root down to theirs
+        # about the image-plane normal (the paper's third scope: "any contour points distal to the segment"),
+        # so segments without contours of their own (neck vertebrae, shoulder blades) are moved too.
         setup = [cm.ContourSetup(a, name=names[s], pull=cm.PullType.TRANSLATION if pull and s == translation_segment
-                                 else cm.PullType.IMAGE_PLANE) for s, a in zip(contour_segments, anchors[depth])]
+                                 else cm.PullType.IMAGE_PLANE, scope=cm.PullScope.DISTAL)
+                 for s, a in zip(contour_segments, anchors[depth])]
         settings = cm.SolveSettings()
         settings.method = getattr(cm.SolveMethod, solve_method)
         ls = settings.least_squares
