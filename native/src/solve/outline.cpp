@@ -3,20 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/gtc/constants.hpp>
 #include <glm/matrix.hpp>
 
 namespace cmocap::solve {
 
 namespace {
 
-// Surface terms at (y, theta): the point, d/dtheta, and the normal N = dp/dy x dp/dtheta with dN/dtheta.
+// Surface terms at (y, theta) given cos and sin of theta: the point, d/dtheta, and the normal
+// N = dp/dy x dp/dtheta with dN/dtheta.
 struct SurfaceTerms {
   glm::dvec3 p, p_theta, n, n_theta;
 };
 
-SurfaceTerms surface_terms(const SectionAt& s, double y, double theta) {
-  const double c = std::cos(theta), sn = std::sin(theta);
+SurfaceTerms surface_terms(const SectionAt& s, double y, double c, double sn) {
   const double rx = s.radius.x, rz = s.radius.y;
   const double gx = s.d_center.x + s.d_radius.x * c, gz = s.d_center.y + s.d_radius.y * sn;  // dp/dy x and z.
   SurfaceTerms t;
@@ -75,33 +74,40 @@ OutlinePoint outline_point(const Segment& segment, double y, int side, const Loc
   } else {
     a = rz * eye.value.x, b = rx * eye.value.z, c0 = 0.0;
   }
-  const double r = std::hypot(a, b), phi = std::atan2(b, a);
+  const double r = std::hypot(a, b);
   OutlinePoint out;
   out.grazing = r > c0 * (1.0 + 1e-9) && r > 1e-12 * (rx + rz) * glm::length(eye.value) + 1e-300;
-  const double spread = out.grazing ? std::acos(std::clamp(-c0 / r, -1.0, 1.0)) : 0.5 * glm::pi<double>();
-  double theta = phi + spread;
-  {
-    const SurfaceTerms t = surface_terms(s, y, theta);
-    if (side_measure(t.n, view_at(eye, t.p)) * side < 0.0) theta = phi - spread;
+  // theta = phi +- spread with cos(phi) = a / r, cos(spread) = -c0 / r, all from sines and cosines (no trig).
+  const double cp = r > 0.0 ? a / r : 1.0, sp = r > 0.0 ? b / r : 0.0;
+  const double cs = out.grazing ? std::clamp(-c0 / r, -1.0, 1.0) : 0.0, ss = std::sqrt(1.0 - cs * cs);
+  double c = cp * cs - sp * ss, sn = sp * cs + cp * ss;
+  SurfaceTerms t = surface_terms(s, y, c, sn);
+  if (side_measure(t.n, view_at(eye, t.p)) * side < 0.0) {
+    c = cp * cs + sp * ss, sn = sp * cs - cp * ss;
+    t = surface_terms(s, y, c, sn);
   }
   // Newton on the tapered surface's grazing condition g = w . N = 0 (dg/dtheta = w . dN/dtheta since
-  // dw/dtheta = dp/dtheta is orthogonal to N). Kept at the start if it would leave the side.
-  SurfaceTerms t = surface_terms(s, y, theta);
+  // dw/dtheta = dp/dtheta is orthogonal to N), turning (cos, sin) by each step. Kept at the start if it would
+  // leave the side; a step under 1e-10 rad (1e-11 of the radius) is not taken.
   const bool tapered = s.d_center != glm::dvec2(0.0) || s.d_radius != glm::dvec2(0.0);
   if (out.grazing && tapered) {
-    double th = theta;
+    double uc = c, us = sn;
     SurfaceTerms u = t;
     for (int it = 0; it < 8; ++it) {
       const glm::dvec3 w = view_at(eye, u.p);
       const double g = glm::dot(w, u.n), dg = glm::dot(w, u.n_theta);
       if (!(std::abs(dg) > 0.0)) break;
       const double step = std::clamp(g / dg, -0.5, 0.5);
-      th -= step;
-      u = surface_terms(s, y, th);
-      if (std::abs(step) < 1e-12) break;
+      if (std::abs(step) < 1e-10) break;
+      const double cd = std::cos(step), sd = std::sin(step);
+      const double nc = uc * cd + us * sd, ns = us * cd - uc * sd;  // theta - step.
+      uc = nc, us = ns;
+      u = surface_terms(s, y, uc, us);
     }
-    if (std::isfinite(th) && side_measure(u.n, view_at(eye, u.p)) * side > 0.0) theta = th, t = u;
+    if (std::isfinite(uc) && std::isfinite(us) && side_measure(u.n, view_at(eye, u.p)) * side > 0.0)
+      c = uc, sn = us, t = u;
   }
+  const double theta = std::atan2(sn, c);
   out.theta = theta;
   out.local = t.p;
   out.d_theta_point = t.p_theta;
