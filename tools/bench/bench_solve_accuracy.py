@@ -3,13 +3,19 @@
 
 Motions: the horse rig (rigs/horse.json) walking and jumping with smooth joint motion within its limits, and
 the CMU recording ../shared/data/cmu-mocap/131_02.bvh on the human rig (skipped when ../shared is absent).
-Seen through an orthographic and a perspective camera that pan with the subject. Contours: material points on
-the segments' outlines (the body surface from the rig's shape sections, on the silhouette at the first frame),
-projected in every frame; perfect, or with 1 px Gaussian noise plus 10 % outliers (10-40 px). Model key frames
-every 10 frames from the ground truth; contours anchored in those frames; the rest solved by key-frame
-interpolation alone, the paper's pull and least squares.
+Seen through an orthographic and a perspective camera that pan with the subject. Two kinds of contours, 20
+horse / 16 human of 30 points, each on one segment: "outline" -- in every frame, the points of the segment's
+outline (where the viewing ray grazes the body surface built from the rig's shape sections) at fixed heights
+along it, on both sides, as a tracker that follows the image edge gives them (computed here independently of
+cmocap, by scanning each cross-section); "material" -- surface points that were on the silhouette in frame 0,
+followed as they turn. Perfect, or with 1 px Gaussian noise plus 10 % outliers (10-40 px) in every frame. Model
+key frames every 10 frames from the ground truth; contours anchored in those frames (axis, surface or outline
+anchors); the rest solved by key-frame interpolation alone, the paper's pull (distal scope) and least squares.
+Errors over the non-key frames: geodesic angle of the segments that carry contours (and its swing part, without
+twist about the segment's axis), and the distance between projected anchors and the perfect contour points.
 
-Usage: /usr/bin/python3 tools/bench/bench_solve_accuracy.py [--build build] [--frames 100] [--quick]
+Usage: /usr/bin/python3 tools/bench/bench_solve_accuracy.py [--build build] [--frames 101] [--only horse|human]
+       [--contours outline|material|both] [--camera ...] [--methods ...] [--diagnose-anchors]  (see --help)
 """
 import argparse
 import pathlib
@@ -388,6 +394,7 @@ def diagnose_anchors(cm, rig, frames, points):
             settings = cm.SolveSettings()
             ls = settings.least_squares
             ls.prior_weight = ls.smoothness_weight = prior
+            ls.adapt_prior_to_noise = False  # The weights as given: this diagnosis is about them.
             settings.least_squares = ls
             r, _, _ = cm.solve_motion(rig, cam, setups, keys, rot[keys], trans[keys], 0, perfect, settings)
             print(f"| {kind} | {prior:g} | {geodesic_deg(r[non_key][:, segs], rot[non_key][:, segs]).mean():.2f} |")
