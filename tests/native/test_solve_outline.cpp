@@ -171,21 +171,6 @@ TEST(SolveOutline, AnchoringFindsTheOutlinePointUnderEachVertex) {
   const ContourAnchors hand = anchor_contour(rig, pose, ortho_camera(), 0, {{320.0, 100.0}},
                                              anchor_candidates_segment(rig, "hand"), AnchorDepth::Outline);
   EXPECT_EQ(hand.points[0].kind, AnchorKind::Fixed);
-  // A contour over the body, well inside the outline (half-width 5-8 px at rest, points 3-6 px in), is anchored
-  // to the surface instead.
-  std::vector<glm::dvec3> inside;
-  for (int i = 0; i < 6; ++i) {
-    const double x = i % 2 ? 0.02 : -0.02, y = 0.1 + 0.1 * i;
-    const SectionAt sec = section_at(seg, y);  // The front (camera-side, +z) surface point at local x.
-    const double u = (x - sec.center.x) / sec.radius.x;
-    inside.push_back({x, y, sec.center.y + sec.radius.y * std::sqrt(1.0 - u * u)});
-  }
-  const auto over = project_local(rig, pose, ortho_camera(), 0, lower, inside);
-  const ContourAnchors surface = anchor_contour(rig, pose, ortho_camera(), 0, over, {lower}, AnchorDepth::Outline);
-  for (size_t i = 0; i < inside.size(); ++i) {
-    EXPECT_EQ(surface.points[i].kind, AnchorKind::Fixed);
-    EXPECT_LT(glm::length(surface.points[i].local - inside[i]), 1e-6) << i;
-  }
 }
 
 TEST(SolveOutline, SlidingAnchorJacobianMatchesFiniteDifferences) {

@@ -107,33 +107,6 @@ Anchor nearest_outline_anchor(const Segment& segment, int index, const glm::dmat
   return a;
 }
 
-// Whether a contour anchored to outlines lies on them: the median distance of its vertices from their outline
-// points is at most 2 px or 30 % of the median half-width of the segment's image there. A contour on points
-// inside the body (markings, or surface points that turned away from the silhouette) is not, and is better
-// anchored to the surface.
-bool follows_outline(const RigModel& model, const RigData& data, const CameraView& view,
-                     const std::vector<glm::dvec2>& points, const ContourAnchors& anchors) {
-  std::vector<double> offset, half_width;
-  for (size_t i = 0; i < points.size(); ++i) {
-    const Anchor& a = anchors.points[i];
-    if (a.kind != AnchorKind::Outline) continue;
-    const glm::dmat4& w = data.world[static_cast<size_t>(a.segment)];
-    const Segment& seg = model.segments[static_cast<size_t>(a.segment)];
-    const LocalEye eye = local_eye(view, w);
-    auto pixel = [&](int side) {
-      return view.project(glm::dvec3(w * glm::dvec4(outline_point(seg, a.along, side, eye).local, 1.0)));
-    };
-    offset.push_back(glm::length(pixel(a.side) - points[i]));
-    half_width.push_back(0.5 * glm::length(pixel(1) - pixel(-1)));
-  }
-  if (offset.empty()) return true;
-  auto median = [](std::vector<double>& v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  return median(offset) <= std::max(2.0, 0.3 * median(half_width));
-}
-
 }  // namespace
 
 std::uint64_t rig_signature(const RigModel& model) {
@@ -209,8 +182,6 @@ ContourAnchors anchor_contour(const RigModel& model, const Pose& pose, const Cam
                                                                               : t_axis;
     out.points.push_back({seg, o + t * d});
   }
-  if (depth == AnchorDepth::Outline && !follows_outline(model, data, view, points, out))
-    return anchor_contour(model, pose, camera, frame, points, candidates, AnchorDepth::Surface);
   return out;
 }
 

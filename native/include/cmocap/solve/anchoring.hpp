@@ -52,9 +52,7 @@ enum class AnchorDepth {
   Surface,  // Beyond the paper: where the ray first meets the segment's body surface (its shape sections), or
             // where it passes closest to it (a silhouette vertex); segments without shape use Axis.
   Outline,  // Beyond the paper: an outline anchor (AnchorKind::Outline) at the outline point nearest the vertex
-            // in the image, for contours that follow the body's edge; segments without shape use Axis. A
-            // contour whose vertices mostly lie off the outline (median offset over 2 px and 30 % of the
-            // segment's image half-width) is anchored with Surface instead.
+            // in the image, for contours that follow the body's edge; segments without shape use Axis.
 };
 
 // Anchors the contour `points` (pixels) in `frame` where the rig has `pose`. Each vertex goes to the
