@@ -7,14 +7,15 @@
 
 #include "cmocap/rig/limits.hpp"
 #include "cmocap/rig/supersegments.hpp"
+#include "cmocap/solve/placement.hpp"
 
 namespace cmocap::solve {
 
 namespace {
 
 struct PullPoint {
-  int segment;
-  glm::dvec3 local;
+  Anchor anchor;
+  glm::dvec3 local;  // Where the anchor is in its segment's frame this sweep (outline anchors move between sweeps).
   glm::dvec2 target;
 };
 
@@ -43,7 +44,7 @@ FramePlan plan_frame(const SolveContext& ctx, int frame, const FrameContours& co
     for (size_t i = 0; i < contours[c].size(); ++i) {
       const int index = static_cast<int>(plan.points.size());
       const Anchor& a = anchors.points[i];
-      plan.points.push_back({a.segment, a.local, contours[c][i]});
+      plan.points.push_back({a, a.local, contours[c][i]});
       if (setup.ik_supersegment >= 0) { ik_points.push_back(index); continue; }
       if (setup.pull == PullType::Translation) { plan.translation.push_back(index); continue; }
       for (int s : ctx.pulled_segments(static_cast<int>(c), a.segment)) {
@@ -65,7 +66,13 @@ FramePlan plan_frame(const SolveContext& ctx, int frame, const FrameContours& co
 }
 
 glm::dvec3 world_of(const RigData& data, const PullPoint& p) {
-  return glm::dvec3(data.world[static_cast<size_t>(p.segment)] * glm::dvec4(p.local, 1.0));
+  return glm::dvec3(data.world[static_cast<size_t>(p.anchor.segment)] * glm::dvec4(p.local, 1.0));
+}
+
+// Moves outline anchors to the outline of the current pose; within a sweep they act as material points.
+void refresh_outline_anchors(const SolveContext& ctx, const CameraView& view, const RigData& data, FramePlan& plan) {
+  for (PullPoint& p : plan.points)
+    if (p.anchor.kind == AnchorKind::Outline) p.local = anchor_local(ctx.model(), data, view, p.anchor);
 }
 
 // The contour point lifted to 3D: the point of its viewing ray nearest the anchor's current position.
@@ -146,21 +153,24 @@ double rms(const CameraView& view, const RigData& data, const FramePlan& plan) {
 
 double anchor_rms_px(const SolveContext& ctx, int frame, const FrameContours& points, const Pose& pose) {
   ctx.check_frame(points, frame);
-  const FramePlan plan = plan_frame(ctx, frame, points);
+  FramePlan plan = plan_frame(ctx, frame, points);
   RigData data;
   forward_kinematics(ctx.model(), pose, data);
-  return rms(ctx.camera().view(frame), data, plan);
+  const CameraView view = ctx.camera().view(frame);
+  refresh_outline_anchors(ctx, view, data, plan);
+  return rms(view, data, plan);
 }
 
 PullReport pull_frame(const SolveContext& ctx, int frame, const FrameContours& points, Pose& pose,
                       const PullSettings& settings) {
   ctx.check_frame(points, frame);
   check_pose(ctx.model(), pose);
-  const FramePlan plan = plan_frame(ctx, frame, points);
+  FramePlan plan = plan_frame(ctx, frame, points);
   const CameraView view = ctx.camera().view(frame);
   for (auto& q : pose.rotations) q = glm::normalize(q);
   RigData data;
   forward_kinematics(ctx.model(), pose, data);
+  refresh_outline_anchors(ctx, view, data, plan);
   PullReport report;
   double previous = rms(view, data, plan);
   for (int sweep = 0; sweep < settings.max_sweeps; ++sweep) {
@@ -199,6 +209,7 @@ PullReport pull_frame(const SolveContext& ctx, int frame, const FrameContours& p
       update_subtree(ctx, pose, data, chain.segments.front());
     }
     report.sweeps = sweep + 1;
+    refresh_outline_anchors(ctx, view, data, plan);
     const double now = rms(view, data, plan);
     const bool converged = std::abs(previous - now) < settings.tolerance_px;
     previous = now;
