@@ -107,6 +107,21 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Segmentation corrections below this are ignored, larger ones shortened by it, px. Default 0.")
       .def_readwrite("min_agreement", &TrackSettings::min_agreement,
                      "Segmentations overlapping the prediction less than this (IoU) are rejected. Default 0.5.")
+      .def_readwrite("graph_cut", &TrackSettings::graph_cut,
+                     "Refine closed contours by GrabCut (True) or by the boundary search along normals (False). Default False.")
+      .def_readwrite("search_range", &TrackSettings::search_range, "Boundary search reach along each normal, px. Default 15.")
+      .def_readwrite("search_edge_weight", &TrackSettings::search_edge_weight,
+                     "Weight of edges against colour evidence in the boundary search. Default 3.")
+      .def_readwrite("search_edge_contrast", &TrackSettings::search_edge_contrast,
+                     "Colour change across the normal counted as a full edge, grey levels per px. Default 40.")
+      .def_readwrite("search_prior_weight", &TrackSettings::search_prior_weight,
+                     "Cost of moving a point off its prediction, 1/px^2. Default 0.02.")
+      .def_readwrite("search_smoothness", &TrackSettings::search_smoothness,
+                     "Cost of neighbouring offsets differing, 1/px^2. Default 0.3.")
+      .def_readwrite("colour_band", &TrackSettings::colour_band,
+                     "Surroundings' colours are learned up to this far outside the contour, px. Default 25.")
+      .def_readwrite("background_update", &TrackSettings::background_update,
+                     "Weight of each frame's surroundings' colours blended into the key's, [0, 1]. Default 0.5.")
       .def_readwrite("snake", &TrackSettings::snake, "Relax the snake after prediction/refinement. Default True.")
       .def_readwrite("snake_settings", &TrackSettings::snake_settings, "The snake's SnakeSettings.");
 }

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmocap/tracking/assign.hpp"
+#include "cmocap/tracking/boundary_search.hpp"
 #include "cmocap/tracking/regions.hpp"
 
 namespace cmocap {
@@ -81,6 +82,10 @@ Workspace make_workspace(const cv::Mat& bgr, cv::Rect box, double max_pixels) {
 
 AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
   AppearanceModel model;
+  if (!s.graph_cut) {
+    model.colours = learn_boundary_colours(bgr, points, s);
+    return model;
+  }
   const cv::Rect box = contour_box(points, 4.0, bgr.size());
   if (box.width < 8 || box.height < 8) return model;
   const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels);
@@ -98,6 +103,10 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
                                   const TrackSettings& s) {
   Refinement out;
   out.points = predicted;
+  if (!s.graph_cut) {
+    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s);
+    return {b.points, b.agreement, b.ok};
+  }
   const double band_px = std::max(1.0, s.segment_band);
   const cv::Rect box = contour_box(predicted, 2.0 * band_px + 8.0, bgr.size());
   if (box.width < 8 || box.height < 8) return out;

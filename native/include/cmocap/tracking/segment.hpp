@@ -6,6 +6,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include "cmocap/contours/contour.hpp"
+#include "cmocap/tracking/colour_model.hpp"
 #include "cmocap/tracking/settings.hpp"
 
 namespace cmocap {
@@ -19,15 +20,17 @@ struct Refinement {
 // The colour model of a contour's inside (GrabCut's 5-component Gaussian mixture), learned where the contour is
 // known to be right (the start frame, a key frame) and kept: the object's colours change less than the
 // background's, whose model is learned afresh in each frame.
+// With settings.graph_cut off, the colour histograms of the boundary search instead (see boundary_search.hpp).
 struct AppearanceModel {
   cv::Mat foreground;  // GrabCut model (1 x 65 CV_64F); empty when it could not be learned
+  ColourModel colours; // boundary search model
 };
 
 // Learns the inside colours of the closed contour `points` in the 8-bit BGR frame `bgr`.
 AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& settings);
 
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; with an empty model the inside
-// colours are learned from the prediction itself.
+// colours are learned from the prediction itself (GrabCut) or the prediction is kept (boundary search).
 Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, const AppearanceModel& model,
                                   const TrackSettings& settings);
 

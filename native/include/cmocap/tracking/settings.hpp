@@ -64,7 +64,25 @@ struct TrackSettings {
   // learned in each frame), then assign points to the new boundary in order (dynamic programming) so that
   // they keep their spacing and do not bunch up. grabcut_iterations only matters without a learned model.
   bool segment = true;
-  double segment_band = 12.0;    // px
+  // How closed contours are refined when segment is on. false (default): boundary search along the normals
+  // (object/surroundings colour histograms plus edges, dynamic programming along the contour; a few ms per
+  // contour, measured better on DAVIS forwards, backwards and subsampled); true: GrabCut as described above.
+  bool graph_cut = false;
+  // Boundary search: each point looks up to +-search_range px along its normal, px.
+  double search_range = 15.0;
+  // Weight of an edge (colour change across the normal, full strength at search_edge_contrast grey levels per
+  // px) against the colour evidence (clipped log-likelihood ratio, up to 3 per px sampled), dimensionless.
+  double search_edge_weight = 3.0;
+  double search_edge_contrast = 40.0;  // grey levels per px
+  // Cost of moving a point off its prediction, per px^2 of its offset, 1/px^2.
+  double search_prior_weight = 0.02;
+  // Cost of neighbouring points' offsets differing, per px^2 of difference, 1/px^2.
+  double search_smoothness = 0.3;
+  // Surroundings' colours: learned up to colour_band px outside the key contour, then blended in each frame
+  // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
+  double colour_band = 25.0;
+  double background_update = 0.5;
+  double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
   // Boxes larger than this are segmented downscaled to this many pixels (bounds the cost at high resolution);
   // 0 never downscales. Pixels.

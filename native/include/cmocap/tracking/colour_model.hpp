@@ -1,0 +1,32 @@
+#pragma once
+// Colour likelihoods of an object and its surroundings: normalised 3-D colour histograms (BGR) of the inside
+// of a closed contour and of a band around it. Cheap to learn and to evaluate per pixel (one lookup), unlike
+// GrabCut's mixtures with a graph cut.
+
+#include <opencv2/core/mat.hpp>
+
+#include "cmocap/contours/contour.hpp"
+
+namespace cmocap {
+
+struct ColourModel {
+  cv::Mat inside;   // 3-D histogram (bins^3, CV_32F) summing to 1; empty when it could not be learned
+  cv::Mat outside;  // the same for the band around the contour
+  bool empty() const { return inside.empty() || outside.empty(); }
+};
+
+// Learns both histograms in the 8-bit BGR frame `bgr` from the closed contour `points`: the inside eroded by
+// `inset` px (boundary pixels mix both colours), the outside from the band `band_near`..`band_far` px away.
+// Returns an empty model when either region has too few pixels.
+ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
+                               double band_far);
+
+// The model with its outside histogram blended towards `fresh`'s: (1 - weight) * model + weight * fresh, so
+// that background appearing later (the object moved on) is known. weight in [0, 1].
+ColourModel blend_outside(const ColourModel& model, const ColourModel& fresh, double weight);
+
+// log(P(colour | outside) / P(colour | inside)) for each pixel of the BGR image `bgr` (CV_32F, same size):
+// positive where a pixel looks like the surroundings, negative where it looks like the object.
+cv::Mat outside_log_ratio(const ColourModel& model, const cv::Mat& bgr);
+
+}  // namespace cmocap

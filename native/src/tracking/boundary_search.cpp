@@ -1,0 +1,206 @@
+#include "cmocap/tracking/boundary_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <glm/common.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/tracking/assign.hpp"
+#include "cmocap/tracking/regions.hpp"
+
+namespace cmocap {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Colour evidence per sample is clipped to +-this (nats): one odd pixel cannot outvote a run of good ones.
+constexpr float kLogRatioClip = 3.0f;
+// Object colours are learned this far inside the key contour, fresh background colours from this far outside
+// the prediction (px): the prediction may be off by a few px, and boundary pixels mix both colours.
+constexpr double kInset = 2.0, kKeyNear = 4.0, kFreshNear = 6.0;
+
+// Viterbi over the labels (offsets along the normal) of a closed chain: unary (n x K) plus smoothness * (la -
+// lb)^2 between neighbours. The chain is solved open first, then again with the first label fixed to the open
+// solution's so that the closing pair is scored too.
+std::vector<int> closed_chain_labels(const cv::Mat& unary, double smoothness) {
+  const int n = unary.rows, k_count = unary.cols;
+  std::vector<double> pair(static_cast<size_t>(k_count * k_count));
+  for (int a = 0; a < k_count; ++a)
+    for (int b = 0; b < k_count; ++b) pair[static_cast<size_t>(a * k_count + b)] = smoothness * (a - b) * (a - b);
+  std::vector<int> back(static_cast<size_t>(n * k_count));
+  std::vector<double> cost(static_cast<size_t>(k_count)), next(static_cast<size_t>(k_count));
+  auto solve = [&](int first) {
+    for (int a = 0; a < k_count; ++a) cost[a] = first < 0 || a == first ? unary.at<double>(0, a) : kInf;
+    for (int i = 1; i < n; ++i) {
+      const double* u = unary.ptr<double>(i);
+      for (int b = 0; b < k_count; ++b) {
+        double best = kInf;
+        int arg = 0;
+        for (int a = 0; a < k_count; ++a) {
+          const double c = cost[a] + pair[static_cast<size_t>(a * k_count + b)];
+          if (c < best) best = c, arg = a;
+        }
+        next[b] = best + u[b];
+        back[static_cast<size_t>(i * k_count + b)] = arg;
+      }
+      std::swap(cost, next);
+    }
+    if (first >= 0)
+      for (int a = 0; a < k_count; ++a) cost[a] += pair[static_cast<size_t>(a * k_count + first)];
+    int a = static_cast<int>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+    std::vector<int> labels(static_cast<size_t>(n));
+    for (int i = n - 1; i >= 0; --i) {
+      labels[static_cast<size_t>(i)] = a;
+      if (i > 0) a = back[static_cast<size_t>(i * k_count + a)];
+    }
+    return labels;
+  };
+  const std::vector<int> open = solve(-1);
+  return solve(open[0]);
+}
+
+// Outward unit normals of a closed contour (contours::normals points inward for positive signed area).
+Points outward_normals(const Points& points) {
+  Points n = normals(points, true);
+  if (signed_area(points) > 0.0)
+    for (auto& v : n) v = -v;
+  return n;
+}
+
+double region_iou(const Points& a, const Points& b, cv::Size size) {
+  Points both = a;
+  both.insert(both.end(), b.begin(), b.end());
+  const cv::Rect box = contour_box(both, 1.0, size);
+  if (box.area() == 0) return 0.0;
+  const cv::Mat ma = contour_region_mask(a, true, 0.0, box), mb = contour_region_mask(b, true, 0.0, box);
+  const double either = cv::countNonZero(ma | mb);
+  return either > 0 ? cv::countNonZero(ma & mb) / either : 0.0;
+}
+
+// Whether segments (a, b) and (c, d) cross (touching counts).
+bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
+  auto side = [](glm::dvec2 p, glm::dvec2 q, glm::dvec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+  const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
+         std::min(a.x, b.x) <= std::max(c.x, d.x) && std::min(c.x, d.x) <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= std::max(c.y, d.y) && std::min(c.y, d.y) <= std::max(a.y, b.y);
+}
+
+// A closed polygon is simple when no two non-adjacent edges cross (O(n^2): 20k tests for 200 points).
+bool is_simple(const Points& p) {
+  const size_t n = p.size();
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      if (segments_cross(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) return false;
+    }
+  return true;
+}
+
+// Sub-sample position of a minimum at label k from the parabola through its neighbours' costs, in [-0.5, 0.5].
+double parabola_offset(const double* cost, int k, int k_count) {
+  if (k <= 0 || k + 1 >= k_count) return 0.0;
+  const double curvature = cost[k - 1] - 2.0 * cost[k] + cost[k + 1];
+  if (!(curvature > 0.0)) return 0.0;
+  return std::clamp(0.5 * (cost[k - 1] - cost[k + 1]) / curvature, -0.5, 0.5);
+}
+
+}  // namespace
+
+Points untangle_contour(const Points& points, double spacing_weight, double even_spacing) {
+  // The contour's own box, not clipped to any image: points off the frame keep their place.
+  glm::dvec2 lo = points[0], hi = points[0];
+  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  if (!(hi.x - lo.x < 8192.0 && hi.y - lo.y < 8192.0)) return points;  // bounds the raster (64 MB)
+  const cv::Rect box(static_cast<int>(std::floor(lo.x)) - 2, static_cast<int>(std::floor(lo.y)) - 2,
+                     static_cast<int>(std::ceil(hi.x - lo.x)) + 5, static_cast<int>(std::ceil(hi.y - lo.y)) + 5);
+  cv::Mat region = contour_region_mask(points, true, 0.0, box);
+  // Hairline spurs (a point pulled out and back) are not part of the region.
+  cv::morphologyEx(region, region, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
+  std::vector<std::vector<cv::Point>> blobs;
+  cv::findContours(region, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  if (largest == blobs.end() || largest->size() < 3) return points;
+  Points boundary;
+  boundary.reserve(largest->size());
+  for (const auto& p : *largest) boundary.emplace_back(p.x + box.x, p.y + box.y);
+  if (arc_length(boundary, true) <= 0.0) return points;
+  return assign_in_order(points, boundary, spacing_weight, even_spacing);
+}
+
+ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
+  return learn_colour_model(bgr, points, kInset, kKeyNear, s.colour_band);
+}
+
+BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
+                               const TrackSettings& s) {
+  BoundarySearch out;
+  out.points = predicted;
+  if (key_model.empty()) return out;
+  // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
+  const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
+  const ColourModel fresh = learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band);
+  const ColourModel model = blend_outside(key_model, fresh, s.background_update);
+
+  const int range = std::max(1, static_cast<int>(std::lround(s.search_range)));
+  const int k_count = 2 * range + 1;
+  const cv::Rect box = contour_box(prior, range + 4.0, bgr.size());
+  if (box.width < 4 || box.height < 4) return out;
+  cv::Mat ratio = outside_log_ratio(model, bgr(box));
+  cv::min(cv::max(ratio, -kLogRatioClip), kLogRatioClip, ratio);
+  cv::Mat smooth;
+  cv::GaussianBlur(bgr(box), smooth, cv::Size(), 1.0);
+  smooth.convertTo(smooth, CV_32FC3);
+
+  // Sample positions: point i, offset k - range px along its outward normal (box coordinates).
+  const int n = static_cast<int>(prior.size());
+  const Points normal = outward_normals(prior);
+  cv::Mat map_x(n, k_count, CV_32F), map_y(n, k_count, CV_32F);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < k_count; ++k) {
+      const glm::dvec2 p = prior[static_cast<size_t>(i)] + static_cast<double>(k - range) * normal[static_cast<size_t>(i)];
+      map_x.at<float>(i, k) = static_cast<float>(p.x - box.x);
+      map_y.at<float>(i, k) = static_cast<float>(p.y - box.y);
+    }
+  cv::Mat q, colour;
+  cv::remap(ratio, q, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::remap(smooth, colour, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+
+  // Cost of putting the boundary at offset k: samples up to k should look like the object (q < 0), samples
+  // beyond it like the surroundings (q > 0); an edge across the normal there lowers it; straying from the
+  // prediction raises it.
+  cv::Mat unary(n, k_count, CV_64F);
+  for (int i = 0; i < n; ++i) {
+    const float* qi = q.ptr<float>(i);
+    const cv::Vec3f* ci = colour.ptr<cv::Vec3f>(i);
+    double total = 0.0;
+    for (int k = 0; k < k_count; ++k) total += qi[k];
+    double upto = 0.0;
+    for (int k = 0; k < k_count; ++k) {
+      upto += qi[k];
+      const double region = upto - (total - upto);
+      double edge = 0.0;
+      if (k > 0 && k + 1 < k_count) edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
+      const double t = k - range;
+      unary.at<double>(i, k) = region - s.search_edge_weight * edge + s.search_prior_weight * t * t;
+    }
+  }
+  const std::vector<int> labels = closed_chain_labels(unary, s.search_smoothness);
+  Points moved(prior.size());
+  for (size_t i = 0; i < prior.size(); ++i) {
+    const int k = labels[i];
+    const double t = k - range + parabola_offset(unary.ptr<double>(static_cast<int>(i)), k, k_count);
+    // Like the segmentation's: corrections within its precision are left to the (sub-pixel) prediction.
+    const double kept = std::abs(t) > s.segment_tolerance ? t - std::copysign(s.segment_tolerance, t) : 0.0;
+    moved[i] = prior[i] + kept * normal[i];
+  }
+  out.points = is_simple(moved) ? moved : untangle_contour(moved, s.spacing_weight, s.even_spacing);
+  out.agreement = region_iou(prior, out.points, bgr.size());
+  out.ok = true;
+  return out;
+}
+
+}  // namespace cmocap
