@@ -1,0 +1,132 @@
+// The boundary search that refines closed contours (colour histograms, edges, dynamic programming along the
+// contour) and its pieces, with known answers: a textured disc on a differently coloured textured background.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/tracking/boundary_search.hpp"
+#include "cmocap/tracking/colour_model.hpp"
+#include "tracking_scenes.hpp"
+
+using cmocap::Points;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const glm::dvec2 kCentre{120.0, 110.0};
+constexpr double kRadius = 55.0;
+
+Points ellipse(glm::dvec2 c, double rx, double ry, int n) {
+  Points p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n;
+    p.emplace_back(c.x + rx * std::cos(a), c.y + ry * std::sin(a));
+  }
+  return p;
+}
+
+// A reddish textured disc of kRadius at kCentre on a yellowish textured background.
+cv::Mat disc_image(glm::dvec2 centre = kCentre) {
+  cv::Mat out = tracking_scenes::texture({240, 220}, {170, 160, 60}, 40.0, 1);
+  const cv::Mat skin = tracking_scenes::texture({240, 220}, {40, 70, 190}, 60.0, 2);
+  cv::Mat mask = cv::Mat::zeros(out.size(), CV_8U);
+  cv::circle(mask, cv::Point(static_cast<int>(centre.x), static_cast<int>(centre.y)), static_cast<int>(kRadius), 255,
+             cv::FILLED);
+  skin.copyTo(out, mask);
+  return out;
+}
+
+double worst_radial_error(const Points& points, glm::dvec2 centre) {
+  double worst = 0.0;
+  for (const auto& p : points) worst = std::max(worst, std::abs(glm::distance(p, centre) - kRadius));
+  return worst;
+}
+
+}  // namespace
+
+TEST(ColourModel, LogRatioIsNegativeOnTheObjectAndPositiveAround) {
+  const cv::Mat image = disc_image();
+  const cmocap::ColourModel model =
+      cmocap::learn_colour_model(image, ellipse(kCentre, kRadius, kRadius, 64), 2.0, 4.0, 25.0);
+  ASSERT_FALSE(model.empty());
+  EXPECT_NEAR(cv::sum(model.inside)[0], 1.0, 1e-4);
+  EXPECT_NEAR(cv::sum(model.outside)[0], 1.0, 1e-4);
+  const cv::Mat ratio = cmocap::outside_log_ratio(model, image);
+  ASSERT_EQ(ratio.size(), image.size());
+  EXPECT_LT(ratio.at<float>(110, 120), -1.0f);  // disc centre
+  EXPECT_GT(ratio.at<float>(10, 10), 1.0f);     // background corner
+  // Blending the outside towards another model's moves it by the weight.
+  const cmocap::ColourModel other =
+      cmocap::learn_colour_model(image, ellipse(kCentre, 20.0, 20.0, 32), 2.0, 4.0, 10.0);
+  const cmocap::ColourModel half = cmocap::blend_outside(model, other, 0.5);
+  EXPECT_LT(cv::norm(half.outside, 0.5 * (model.outside + other.outside), cv::NORM_INF), 1e-6);
+  EXPECT_EQ(cv::norm(half.inside, model.inside, cv::NORM_INF), 0.0);
+}
+
+TEST(ColourModel, TooSmallAContourGivesAnEmptyModel) {
+  const cv::Mat image = disc_image();
+  EXPECT_TRUE(cmocap::learn_colour_model(image, ellipse(kCentre, 1.0, 1.0, 8), 2.0, 4.0, 25.0).empty());
+}
+
+TEST(BoundarySearch, PullsAShiftedAndMisshapenPredictionOntoTheDisc) {
+  const cv::Mat image = disc_image();
+  cmocap::TrackSettings s;
+  const cmocap::ColourModel model = cmocap::learn_boundary_colours(image, ellipse(kCentre, kRadius, kRadius, 80), s);
+  // The prediction is 6 px off to the right and squashed by 8 px vertically.
+  const Points predicted = ellipse(kCentre + glm::dvec2(6.0, 0.0), kRadius, kRadius - 8.0, 80);
+  ASSERT_GT(worst_radial_error(predicted, kCentre), 8.0);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(image, predicted, model, s);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.points.size(), predicted.size());
+  EXPECT_LT(worst_radial_error(r.points, kCentre), 1.5);
+  EXPECT_GT(r.agreement, 0.7);
+  EXPECT_LE(r.agreement, 1.0);
+}
+
+TEST(BoundarySearch, KeepsACorrectPredictionWithinTheSegmentTolerance) {
+  const cv::Mat image = disc_image();
+  cmocap::TrackSettings s;
+  s.segment_tolerance = 1.0;
+  const Points exact = ellipse(kCentre, kRadius - 0.5, kRadius - 0.5, 60);  // on the rim's pixel centres
+  const cmocap::BoundarySearch r =
+      cmocap::search_boundary(image, exact, cmocap::learn_boundary_colours(image, exact, s), s);
+  ASSERT_TRUE(r.ok);
+  for (size_t i = 0; i < exact.size(); ++i) EXPECT_LT(glm::distance(r.points[i], exact[i]), 0.5) << "point " << i;
+}
+
+TEST(BoundarySearch, WithoutAColourModelKeepsThePrediction) {
+  const cv::Mat image = disc_image();
+  const Points predicted = ellipse(kCentre, 40.0, 40.0, 30);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(image, predicted, cmocap::ColourModel{}, cmocap::TrackSettings{});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.points, predicted);
+}
+
+TEST(UntangleContour, RemovesALoopAndKeepsThePointsOnTheOutline) {
+  // A 40 px square (20 points), one point carried across its neighbours (a loop through the outside).
+  Points square;
+  for (int i = 0; i < 5; ++i) square.emplace_back(20.0 + 10.0 * i, 20.0);
+  for (int i = 0; i < 5; ++i) square.emplace_back(70.0, 20.0 + 10.0 * i);
+  for (int i = 0; i < 5; ++i) square.emplace_back(70.0 - 10.0 * i, 70.0);
+  for (int i = 0; i < 5; ++i) square.emplace_back(20.0, 70.0 - 10.0 * i);
+  Points looped = square;
+  std::swap(looped[2], looped[3]);  // the edge 1-2-3-4 now doubles back: a self-intersection
+  looped[2].y -= 6.0, looped[3].y -= 6.0;
+  const Points out = cmocap::untangle_contour(looped, 5.0, 1.0);
+  ASSERT_EQ(out.size(), looped.size());
+  // Every point on the outline of what the looped polygon encloses (part of its own edges).
+  for (const auto& p : out) {
+    double to_outline = 1e9;
+    for (size_t i = 0; i < looped.size(); ++i) {
+      const glm::dvec2 a = looped[i], b = looped[(i + 1) % looped.size()];
+      const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+      to_outline = std::min(to_outline, glm::distance(p, a + t * (b - a)));
+    }
+    EXPECT_LT(to_outline, 1.5) << p.x << ", " << p.y;
+  }
+  // In order along the outline: the polygon has the square's area (give or take the raster and the bump).
+  EXPECT_NEAR(std::abs(cmocap::signed_area(out)), 50.0 * 50.0, 0.12 * 2500.0);
+}
