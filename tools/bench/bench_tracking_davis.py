@@ -5,6 +5,11 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
+        [--variant reversed|every2|reversed-every2]
+
+--variant checks generalisation on the same footage played differently: backwards in time (other motion,
+the object growing instead of shrinking) and/or every second frame (twice the motion per step). The variant
+is a temporary folder of links to the sequence's files, renumbered.
 
 --set overrides TrackSettings fields (snake.name for SnakeSettings), e.g. --set segment=0 --set snake.iterations=5.
 Skips (exit 0) when ../shared is absent.
@@ -13,12 +18,30 @@ import argparse
 import json
 import pathlib
 import sys
+import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 # ../shared from the project root; from a worktree (wt/NAME) it is one level further up.
 SHARED = next((d / "shared" for d in ROOT.parents if (d / "shared" / "eval").is_dir()), ROOT.parent / "shared")
 sys.path.insert(0, str(ROOT / "build" / "addon"))
+
+
+def variant_sequence(seq_dir, variant, workdir):
+    """A renumbered copy (symbolic links) of seq_dir's frames and masks in the order `variant` names."""
+    seq = pathlib.Path(seq_dir)
+    frames, masks = sorted((seq / "frames").glob("*.jpg")), sorted((seq / "masks").glob("*.png"))
+    order = list(range(len(frames)))
+    if variant.startswith("reversed"):
+        order.reverse()
+    if variant.endswith("every2"):
+        order = order[::2]
+    out = pathlib.Path(workdir) / f"{seq.name}-{variant}"
+    for sub, files in (("frames", frames), ("masks", masks)):
+        (out / sub).mkdir(parents=True)
+        for k, i in enumerate(order):
+            (out / sub / f"{k:05d}{files[i].suffix}").symlink_to(files[i].resolve())
+    return str(out)
 
 
 def make_settings(cmocap, overrides):
@@ -61,11 +84,15 @@ def main():
     ap.add_argument("--plot", default=str(ROOT / "docs" / "images" / "tracking_davis_f.png"))
     ap.add_argument("--json", help="write the full results here")
     ap.add_argument("--no-baselines", action="store_true")
+    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     args = ap.parse_args()
     if not (SHARED / "eval" / "contour_protocol.py").exists() or not pathlib.Path(args.sequence).is_dir():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
         return 0
+    if args.variant:
+        workdir = tempfile.TemporaryDirectory()
+        args.sequence = variant_sequence(args.sequence, args.variant, workdir.name)
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     import numpy as np
