@@ -122,9 +122,10 @@ def main():
         f = np.array([r["per_frame"][k]["F"] for k in frames])
         cf = np.array([c[int(k)] for k in frames])
         if f.std() > 0 and cf.std() > 0:
+            low = f < 0.7
             print(f"confidence vs F correlation ({'assisted' if keys else 'unassisted'}): {np.corrcoef(f, cf)[0, 1]:.2f}; "
-                  f"mean confidence {cf.mean():.2f}, at frames with F<0.6: "
-                  f"{cf[f < 0.6].mean() if (f < 0.6).any() else float('nan'):.2f}")
+                  f"mean confidence {cf.mean():.2f}, at the {int(low.sum())} frames with F<0.7: "
+                  f"{cf[low].mean() if low.any() else float('nan'):.2f}, at the others {cf[~low].mean():.2f}")
     if args.json:
         with open(args.json, "w") as fh:
             json.dump({f"{n}/{k}": r for (n, k), r in results.items()}, fh, indent=1)

@@ -19,6 +19,8 @@ constexpr float kLogRatioClip = 3.0f;
 // Object colours are learned this far inside the key contour, fresh background colours from this far outside
 // the prediction (px): the prediction may be off by a few px, and boundary pixels mix both colours.
 constexpr double kInset = 2.0, kKeyNear = 4.0, kFreshNear = 6.0;
+// Samples each side of a chosen boundary that judge whether it separates the colours (px).
+constexpr int kSupportSamples = 6;
 
 // Viterbi over the labels (offsets along the normal) of a closed chain: unary (n x K) plus smoothness * (la -
 // lb)^2 between neighbours. The chain is solved open first, then again with the first label fixed to the open
@@ -189,6 +191,18 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
     }
   }
   const std::vector<int> labels = closed_chain_labels(unary, s.search_smoothness);
+  // Support: the share of points whose chosen boundary really separates object-like colours inside from
+  // surroundings-like colours outside (mean log ratio over kSupportSamples each side differs by > 1 nat).
+  int supported = 0;
+  for (int i = 0; i < n; ++i) {
+    const float* qi = q.ptr<float>(i);
+    const int k = labels[static_cast<size_t>(i)];
+    double in = 0.0, outside = 0.0;
+    int n_in = 0, n_out = 0;
+    for (int j = std::max(0, k - kSupportSamples + 1); j <= k; ++j) in += qi[j], ++n_in;
+    for (int j = k + 1; j < std::min(k_count, k + 1 + kSupportSamples); ++j) outside += qi[j], ++n_out;
+    if (n_in > 0 && n_out > 0 && outside / n_out - in / n_in > 1.0) ++supported;
+  }
   Points moved(prior.size());
   for (size_t i = 0; i < prior.size(); ++i) {
     const int k = labels[i];
@@ -198,7 +212,8 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
     moved[i] = prior[i] + kept * normal[i];
   }
   out.points = is_simple(moved) ? moved : untangle_contour(moved, s.spacing_weight, s.even_spacing);
-  out.agreement = region_iou(prior, out.points, bgr.size());
+  out.agreement = static_cast<double>(supported) / n;
+  out.overlap = region_iou(prior, out.points, bgr.size());
   out.ok = true;
   return out;
 }
