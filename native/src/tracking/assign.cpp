@@ -78,7 +78,8 @@ struct Chain {
 
 }  // namespace
 
-Points assign_in_order(const Points& predicted, const Points& boundary, double spacing_weight, double even_spacing) {
+Points assign_in_order(const Points& predicted, const Points& boundary, double spacing_weight, double even_spacing,
+                       int max_window) {
   const int n = static_cast<int>(predicted.size());
   const int m = 4 * n;  // boundary samples per point: the resolution of the assignment
   Points b = boundary;
@@ -101,7 +102,7 @@ Points assign_in_order(const Points& predicted, const Points& boundary, double s
     for (int i = 0; i < n && cost < best; ++i) cost += chain.unary(static_cast<size_t>(i), k + ref[i]);
     if (cost < best) best = cost, shift = k;
   }
-  const int w = std::clamp(m / 8, 4, 64);
+  const int w = std::clamp(m / 8, 4, std::max(4, max_window));
   chain.width = 2 * w + 1;
   for (int i = 0; i < n; ++i) chain.base[i] = shift + ref[i] - w;
 

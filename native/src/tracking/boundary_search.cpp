@@ -21,6 +21,8 @@ constexpr float kLogRatioClip = 3.0f;
 constexpr double kInset = 2.0, kKeyNear = 4.0, kFreshNear = 6.0;
 // Samples each side of a chosen boundary that judge whether it separates the colours (px).
 constexpr int kSupportSamples = 6;
+// Boundary samples (4 per point) each point may move along when a loop is rebuilt: 4 points' spacing.
+constexpr int kUntangleWindow = 16;
 
 // Viterbi over the labels (offsets along the normal) of a closed chain: unary (n x K) plus smoothness * (la -
 // lb)^2 between neighbours. The chain is solved open first, then again with the first label fixed to the open
@@ -68,16 +70,6 @@ Points outward_normals(const Points& points) {
   if (signed_area(points) > 0.0)
     for (auto& v : n) v = -v;
   return n;
-}
-
-double region_iou(const Points& a, const Points& b, cv::Size size) {
-  Points both = a;
-  both.insert(both.end(), b.begin(), b.end());
-  const cv::Rect box = contour_box(both, 1.0, size);
-  if (box.area() == 0) return 0.0;
-  const cv::Mat ma = contour_region_mask(a, true, 0.0, box), mb = contour_region_mask(b, true, 0.0, box);
-  const double either = cv::countNonZero(ma | mb);
-  return either > 0 ? cv::countNonZero(ma & mb) / either : 0.0;
 }
 
 // Whether segments (a, b) and (c, d) cross (touching counts).
@@ -130,7 +122,8 @@ Points untangle_contour(const Points& points, double spacing_weight, double even
   boundary.reserve(largest->size());
   for (const auto& p : *largest) boundary.emplace_back(p.x + box.x, p.y + box.y);
   if (arc_length(boundary, true) <= 0.0) return points;
-  return assign_in_order(points, boundary, spacing_weight, even_spacing);
+  // The points are on or near this boundary already (it is made of their own edges): a narrow window will do.
+  return assign_in_order(points, boundary, spacing_weight, even_spacing, kUntangleWindow);
 }
 
 ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
@@ -151,25 +144,39 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   const int k_count = 2 * range + 1;
   const cv::Rect box = contour_box(prior, range + 4.0, bgr.size());
   if (box.width < 4 || box.height < 4) return out;
-  cv::Mat ratio = outside_log_ratio(model, bgr(box));
-  cv::min(cv::max(ratio, -kLogRatioClip), kLogRatioClip, ratio);
-  cv::Mat smooth;
-  cv::GaussianBlur(bgr(box), smooth, cv::Size(), 1.0);
-  smooth.convertTo(smooth, CV_32FC3);
-
-  // Sample positions: point i, offset k - range px along its outward normal (box coordinates).
+  // Sample positions: point i, offset k - range px along its outward normal (box coordinates), and 1 px to
+  // either side along the tangent for the smoothed colours.
   const int n = static_cast<int>(prior.size());
   const Points normal = outward_normals(prior);
   cv::Mat map_x(n, k_count, CV_32F), map_y(n, k_count, CV_32F);
-  for (int i = 0; i < n; ++i)
+  cv::Mat side_x[2] = {cv::Mat(n, k_count, CV_32F), cv::Mat(n, k_count, CV_32F)};
+  cv::Mat side_y[2] = {cv::Mat(n, k_count, CV_32F), cv::Mat(n, k_count, CV_32F)};
+  for (int i = 0; i < n; ++i) {
+    const glm::dvec2 nrm = normal[static_cast<size_t>(i)], tangent(-nrm.y, nrm.x);
     for (int k = 0; k < k_count; ++k) {
-      const glm::dvec2 p = prior[static_cast<size_t>(i)] + static_cast<double>(k - range) * normal[static_cast<size_t>(i)];
-      map_x.at<float>(i, k) = static_cast<float>(p.x - box.x);
-      map_y.at<float>(i, k) = static_cast<float>(p.y - box.y);
+      const glm::dvec2 p = prior[static_cast<size_t>(i)] + static_cast<double>(k - range) * nrm - glm::dvec2(box.x, box.y);
+      map_x.at<float>(i, k) = static_cast<float>(p.x);
+      map_y.at<float>(i, k) = static_cast<float>(p.y);
+      for (int j = 0; j < 2; ++j) {
+        const glm::dvec2 v = p + (j == 0 ? -1.0 : 1.0) * tangent;
+        side_x[j].at<float>(i, k) = static_cast<float>(v.x);
+        side_y[j].at<float>(i, k) = static_cast<float>(v.y);
+      }
     }
-  cv::Mat q, colour;
-  cv::remap(ratio, q, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  cv::remap(smooth, colour, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  }
+  const cv::Mat image = bgr(box);
+  const cv::Mat q = sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip);
+  // Colours smoothed over about a px (binomial 1-2-1 across and along the normal) before differencing, as a
+  // Gaussian blur of the frame would, at the cost of the samples only.
+  cv::Mat centre, left, right, sides, colour;
+  cv::remap(image, centre, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::remap(image, left, side_x[0], side_y[0], cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::remap(image, right, side_x[1], side_y[1], cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  centre.convertTo(centre, CV_32FC3, 0.5);
+  cv::add(left, right, sides, cv::noArray(), CV_32FC3);
+  const cv::Mat across = centre + 0.25 * sides;
+  const cv::Mat binomial = (cv::Mat_<float>(1, 3) << 0.25f, 0.5f, 0.25f);
+  cv::filter2D(across, colour, -1, binomial, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
 
   // Cost of putting the boundary at offset k: samples up to k should look like the object (q < 0), samples
   // beyond it like the surroundings (q > 0); an edge across the normal there lowers it; straying from the
@@ -213,7 +220,6 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   }
   out.points = is_simple(moved) ? moved : untangle_contour(moved, s.spacing_weight, s.even_spacing);
   out.agreement = static_cast<double>(supported) / n;
-  out.overlap = region_iou(prior, out.points, bgr.size());
   out.ok = true;
   return out;
 }

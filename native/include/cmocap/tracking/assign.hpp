@@ -9,7 +9,10 @@ namespace cmocap {
 // choosing positions in order along the boundary by dynamic programming: each point stays near its predicted
 // position while the distance between neighbours stays near a target (weighted by `spacing_weight`,
 // dimensionless): their predicted distance blended towards even spacing along the boundary by `even_spacing`
-// (0..1). Points never swap order, so they cannot bunch up or cross.
-Points assign_in_order(const Points& predicted, const Points& boundary, double spacing_weight, double even_spacing);
+// (0..1). Points never swap order, so they cannot bunch up or cross. Each point looks at most `max_window`
+// boundary samples (a quarter point spacing each) either side of where its place along the contour maps to; the
+// cost grows with its square.
+Points assign_in_order(const Points& predicted, const Points& boundary, double spacing_weight, double even_spacing,
+                       int max_window = 64);
 
 }  // namespace cmocap

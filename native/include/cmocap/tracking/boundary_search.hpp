@@ -14,7 +14,6 @@ namespace cmocap {
 struct BoundarySearch {
   Points points;           // the refined contour (the prediction when ok is false)
   double agreement = 0.0;  // share of points where the colours change across the found boundary, [0, 1]
-  double overlap = 0.0;    // intersection over union of the predicted and the refined region, [0, 1]
   bool ok = false;         // false when the contour was degenerate or no colour model was available
 };
 

@@ -17,13 +17,20 @@ struct ColourModel {
 
 // Learns both histograms in the 8-bit BGR frame `bgr` from the closed contour `points`: the inside eroded by
 // `inset` px (boundary pixels mix both colours), the outside from the band `band_near`..`band_far` px away.
-// Returns an empty model when either region has too few pixels.
+// Large regions are learned from every second (third, ...) pixel so that the cost stays bounded; returns an
+// empty model when either region has too few pixels.
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
                                double band_far);
 
 // The model with its outside histogram blended towards `fresh`'s: (1 - weight) * model + weight * fresh, so
 // that background appearing later (the object moved on) is known. weight in [0, 1].
 ColourModel blend_outside(const ColourModel& model, const ColourModel& fresh, double weight);
+
+// outside_log_ratio (below), clipped to +-clip, interpolated bilinearly at the positions (map_x, map_y)
+// (CV_32F, any shape, pixel coordinates of `bgr`, clamped to the image): the same as sampling the whole map,
+// at the cost of the samples only.
+cv::Mat sample_outside_log_ratio(const ColourModel& model, const cv::Mat& bgr, const cv::Mat& map_x, const cv::Mat& map_y,
+                                 float clip);
 
 // log(P(colour | outside) / P(colour | inside)) for each pixel of the BGR image `bgr` (CV_32F, same size):
 // positive where a pixel looks like the surroundings, negative where it looks like the object.
