@@ -325,6 +325,14 @@ class TrackSettings:
     feature_band: float          # px, default 15 (open contours)
     local_radius: float          # fraction of the bounding-box diagonal, default 0.2
     segment: bool                # default True
+    graph_cut: bool              # default False (boundary search); True: GrabCut
+    search_range: float          # px, default 15
+    search_edge_weight: float    # dimensionless, default 3
+    search_edge_contrast: float  # grey levels per px, default 40
+    search_prior_weight: float   # 1/px^2, default 0.02
+    search_smoothness: float     # 1/px^2, default 0.3
+    colour_band: float           # px, default 25
+    background_update: float     # in [0, 1], default 0.5
     segment_band: float          # px, default 12
     grabcut_iterations: int      # default 2
     segment_max_pixels: float    # pixels, default 150000
