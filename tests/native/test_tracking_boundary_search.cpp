@@ -130,3 +130,32 @@ TEST(UntangleContour, RemovesALoopAndKeepsThePointsOnTheOutline) {
   // In order along the outline: the polygon has the square's area (give or take the raster and the bump).
   EXPECT_NEAR(std::abs(cmocap::signed_area(out)), 50.0 * 50.0, 0.12 * 2500.0);
 }
+
+TEST(BoundarySearch, APredictionPartlyOffTheFrameStaysFiniteAndKeepsItsPointsOutside) {
+  const cv::Mat image = disc_image();
+  cmocap::TrackSettings s;
+  const Points key = ellipse(kCentre, kRadius, kRadius, 60);
+  const cmocap::ColourModel model = cmocap::learn_boundary_colours(image, key, s);
+  // Shifted so that a third of it is left of the frame: no crash, finite points, some still outside.
+  const Points predicted = ellipse({30.0, 110.0}, kRadius, kRadius, 60);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(image, predicted, model, s);
+  ASSERT_EQ(r.points.size(), predicted.size());
+  int outside = 0;
+  for (const auto& p : r.points) {
+    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+    outside += p.x < -0.5;
+  }
+  EXPECT_GT(outside, 5);
+}
+
+TEST(BoundarySearch, OnAFlatImageThePredictionStays) {
+  // No colour difference and no edges: nothing to move towards.
+  const cv::Mat flat(200, 200, CV_8UC3, cv::Scalar(90, 120, 150));
+  cmocap::TrackSettings s;
+  const Points predicted = ellipse({100.0, 100.0}, 50.0, 40.0, 40);
+  const cmocap::ColourModel model = cmocap::learn_boundary_colours(flat, predicted, s);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(flat, predicted, model, s);
+  ASSERT_TRUE(r.ok);
+  for (size_t i = 0; i < predicted.size(); ++i) EXPECT_LT(glm::distance(r.points[i], predicted[i]), 1e-9);
+  EXPECT_EQ(r.agreement, 0.0);
+}

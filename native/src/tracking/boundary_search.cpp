@@ -130,17 +130,19 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
   return learn_colour_model(bgr, points, kInset, kKeyNear, s.colour_band);
 }
 
-BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
-                               const TrackSettings& s) {
+namespace {
+
+// One search of +-range_px along the normals of `predicted`.
+BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
+                           const TrackSettings& s, double range_px) {
   BoundarySearch out;
   out.points = predicted;
-  if (key_model.empty()) return out;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
   const ColourModel fresh = learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band);
   const ColourModel model = blend_outside(key_model, fresh, s.background_update);
 
-  const int range = std::max(1, static_cast<int>(std::lround(s.search_range)));
+  const int range = std::max(1, static_cast<int>(std::lround(range_px)));
   const int k_count = 2 * range + 1;
   const cv::Rect box = contour_box(prior, range + 4.0, bgr.size());
   if (box.width < 4 || box.height < 4) return out;
@@ -222,6 +224,18 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   out.agreement = static_cast<double>(supported) / n;
   out.ok = true;
   return out;
+}
+
+}  // namespace
+
+BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
+                               const TrackSettings& s) {
+  if (key_model.empty()) return {predicted, 0.0, false};
+  const BoundarySearch first = search_once(bgr, predicted, key_model, s, s.search_range);
+  // The first pass searched along the prediction's normals, which are off where the prediction's shape is
+  // wrong; a short second pass along the normals of what it found corrects that.
+  if (!first.ok || s.search_refine_range <= 0.0) return first;
+  return search_once(bgr, first.points, key_model, s, s.search_refine_range);
 }
 
 }  // namespace cmocap
