@@ -111,7 +111,9 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Refine closed contours by GrabCut (True) or by the boundary search along normals (False). Default False.")
       .def_readwrite("search_range", &TrackSettings::search_range, "Boundary search reach along each normal, px. Default 15.")
       .def_readwrite("search_refine_range", &TrackSettings::search_refine_range,
-                     "Second boundary search along the first result's normals, +-px; 0: none. Default 5.")
+                     "Reach of the shorter boundary searches along the previous result's normals, +-px; 0: none. Default 5.")
+      .def_readwrite("search_refine_passes", &TrackSettings::search_refine_passes,
+                     "Number of those shorter boundary searches. Default 2.")
       .def_readwrite("search_edge_weight", &TrackSettings::search_edge_weight,
                      "Weight of edges against colour evidence in the boundary search. Default 3.")
       .def_readwrite("search_edge_contrast", &TrackSettings::search_edge_contrast,

@@ -328,6 +328,7 @@ class TrackSettings:
     graph_cut: bool              # default False (boundary search); True: GrabCut
     search_range: float          # px, default 15
     search_refine_range: float   # px, default 5 (0: one pass)
+    search_refine_passes: int    # count, default 2
     search_edge_weight: float    # dimensionless, default 3
     search_edge_contrast: float  # grey levels per px, default 40
     search_prior_weight: float   # 1/px^2, default 0.02

@@ -167,7 +167,14 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
     }
   }
   const cv::Mat image = bgr(box);
-  const cv::Mat q = sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip);
+  cv::Mat q = sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip);
+  // Samples off the frame carry no evidence (clamping would make the frame's edge look like the object's).
+  cv::Mat off_frame(n, k_count, CV_8U, cv::Scalar(0));
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < k_count; ++k) {
+      const double x = static_cast<double>(map_x.at<float>(i, k)) + box.x, y = static_cast<double>(map_y.at<float>(i, k)) + box.y;
+      if (x < -0.5 || y < -0.5 || x > bgr.cols - 0.5 || y > bgr.rows - 0.5) off_frame.at<uchar>(i, k) = 1, q.at<float>(i, k) = 0.0f;
+    }
   // Colours smoothed over about a px (binomial 1-2-1 across and along the normal) before differencing, as a
   // Gaussian blur of the frame would, at the cost of the samples only.
   cv::Mat centre, left, right, sides, colour;
@@ -194,7 +201,8 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
       upto += qi[k];
       const double region = upto - (total - upto);
       double edge = 0.0;
-      if (k > 0 && k + 1 < k_count) edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
+      if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
+        edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
       const double t = k - range;
       unary.at<double>(i, k) = region - s.search_edge_weight * edge + s.search_prior_weight * t * t;
     }
@@ -233,9 +241,11 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   if (key_model.empty()) return {predicted, 0.0, false};
   const BoundarySearch first = search_once(bgr, predicted, key_model, s, s.search_range);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
-  // wrong; a short second pass along the normals of what it found corrects that.
-  if (!first.ok || s.search_refine_range <= 0.0) return first;
-  return search_once(bgr, first.points, key_model, s, s.search_refine_range);
+  // wrong; short passes along the normals of what was found correct that.
+  BoundarySearch out = first;
+  for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
+    out = search_once(bgr, out.points, key_model, s, s.search_refine_range);
+  return out;
 }
 
 }  // namespace cmocap

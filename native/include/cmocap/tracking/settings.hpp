@@ -70,10 +70,11 @@ struct TrackSettings {
   bool graph_cut = false;
   // Boundary search: each point looks up to +-search_range px along its normal, px.
   double search_range = 15.0;
-  // Then a second search of +-search_refine_range px along the normals of what the first found (they follow
-  // the found boundary, the prediction's may not), px; 0 turns it off. Measured better on DAVIS forwards,
-  // backwards and subsampled (docs/benchmarks.md).
+  // Then search_refine_passes shorter searches of +-search_refine_range px, each along the normals of what the
+  // previous found (they follow the found boundary, the prediction's may not), px and count; 0 turns them off.
+  // Measured better on DAVIS forwards, backwards and subsampled (docs/benchmarks.md).
   double search_refine_range = 5.0;
+  int search_refine_passes = 2;
   // Weight of an edge (colour change across the normal, full strength at search_edge_contrast grey levels per
   // px) against the colour evidence (clipped log-likelihood ratio, up to 3 per px sampled), dimensionless.
   double search_edge_weight = 3.0;
