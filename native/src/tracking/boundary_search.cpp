@@ -132,15 +132,13 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 
 namespace {
 
-// One search of +-range_px along the normals of `predicted`.
-BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
+// One search of +-range_px along the normals of `predicted` with the colour model `model`.
+BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
                            const TrackSettings& s, double range_px) {
   BoundarySearch out;
   out.points = predicted;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
-  const ColourModel fresh = learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band);
-  const ColourModel model = blend_outside(key_model, fresh, s.background_update);
 
   const int range = std::max(1, static_cast<int>(std::lround(range_px)));
   const int k_count = 2 * range + 1;
@@ -239,12 +237,17 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
                                const TrackSettings& s) {
   if (key_model.empty()) return {predicted, 0.0, false};
-  const BoundarySearch first = search_once(bgr, predicted, key_model, s, s.search_range);
+  // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
+  // by a few px only, which changes a 6-25 px band's colours little.
+  const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
+  const ColourModel model =
+      blend_outside(key_model, learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band), s.background_update);
+  const BoundarySearch first = search_once(bgr, prior, model, s, s.search_range);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
   BoundarySearch out = first;
   for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, key_model, s, s.search_refine_range);
+    out = search_once(bgr, out.points, model, s, s.search_refine_range);
   return out;
 }
 
