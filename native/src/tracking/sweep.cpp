@@ -1,0 +1,118 @@
+#include "cmocap/tracking/sweep.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <opencv2/core/utility.hpp>
+
+#include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/motion.hpp"
+
+namespace cmocap {
+
+namespace {
+
+// Runs `work(k)` for k in [0, count) across OpenCV's threads and rethrows the first exception here.
+template <typename Work>
+void parallel(size_t count, const Work& work) {
+  std::vector<std::exception_ptr> errors(count);
+  cv::parallel_for_(cv::Range(0, static_cast<int>(count)), [&](const cv::Range& r) {
+    for (int k = r.start; k < r.end; ++k) try {
+        work(static_cast<size_t>(k));
+      } catch (...) {
+        errors[static_cast<size_t>(k)] = std::current_exception();
+      }
+  });
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+}  // namespace
+
+Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
+    : frames_(frames), dir_(direction >= 0 ? 1 : -1), legs_(std::move(legs)), shared_(frames) {
+  if (legs_.empty()) throw InvalidArgument("sweep: no contours to track");
+  frame_ = legs_.front().first;
+  end_ = legs_.front().last;
+  for (const Leg& leg : legs_) {
+    if ((leg.last - leg.first) * dir_ < 0 || !leg.anchors.count(leg.first))
+      throw InvalidArgument("sweep: a leg must start at an anchor and run in the sweep's direction");
+    frame_ = dir_ > 0 ? std::min(frame_, leg.first) : std::max(frame_, leg.first);
+    end_ = dir_ > 0 ? std::max(end_, leg.last) : std::min(end_, leg.last);
+    runs_.emplace_back(leg.closed, leg.settings);
+  }
+  SharedFrame& here = shared_.get(frame_);
+  for (size_t i = 0; i < legs_.size(); ++i)
+    if (legs_[i].first == frame_) restart_run(runs_[i], here, legs_[i].anchors.at(frame_));
+}
+
+bool Sweep::covers(const Leg& leg, int frame) const {
+  return (frame - leg.first) * dir_ >= 0 && (leg.last - frame) * dir_ >= 0;
+}
+
+bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
+
+void Sweep::restart(size_t i, const Points& points) {
+  if (!in_frame(i)) throw InvalidArgument("sweep: contour " + std::to_string(i) + " is not tracked in this frame");
+  validate_contour(points, runs_[i].closed, "contour");
+  if (points.size() != runs_[i].current.size() && !runs_[i].current.empty())
+    throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
+                          std::to_string(runs_[i].current.size()));
+  restart_run(runs_[i], shared_.get(frame_), points);
+}
+
+std::vector<std::optional<TrackedFrame>> Sweep::advance() {
+  std::vector<std::optional<TrackedFrame>> out(legs_.size());
+  if (done()) return out;
+  const int from = frame_, to = frame_ + dir_;
+  SharedFrame& a = shared_.get(from);
+  SharedFrame& b = shared_.get(to, from);
+  std::vector<size_t> anchored, stepped;
+  for (size_t i = 0; i < legs_.size(); ++i)
+    if (covers(legs_[i], to)) (legs_[i].anchors.count(to) ? anchored : stepped).push_back(i);
+
+  // Frame-level work first, once for all contours: the pyramids, then every contour's corners (in parallel)
+  // and their LK in one batch per LK setting (each corner once, OpenCV parallel over corners).
+  std::vector<std::vector<cv::Point2f>> corners(legs_.size());
+  std::vector<size_t> predicting;
+  for (size_t i : stepped)
+    if (legs_[i].settings.predict_motion) {
+      predicting.push_back(i);
+      a.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+      b.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+    }
+  parallel(predicting.size(), [&](size_t k) {
+    const size_t i = predicting[k];
+    corners[i] = motion_corners(a, runs_[i].current, runs_[i].closed, runs_[i].settings);
+  });
+  std::map<LkParameters, std::pair<size_t, std::vector<cv::Point2f>>> batches;  // a leg with the settings, corners
+  for (size_t i : predicting) {
+    const TrackSettings& s = legs_[i].settings;
+    auto& batch = batches.try_emplace({s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon}, i, std::vector<cv::Point2f>{}).first->second;
+    batch.second.insert(batch.second.end(), corners[i].begin(), corners[i].end());
+  }
+  for (auto& [lk, batch] : batches) {
+    std::vector<cv::Point2f>& all = batch.second;
+    const auto order = [](cv::Point2f p, cv::Point2f q) { return p.y != q.y ? p.y < q.y : p.x < q.x; };
+    std::sort(all.begin(), all.end(), order);
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    track_corners(a, b, all, legs_[batch.first].settings);
+  }
+
+  // Then the contours' own steps, in parallel.
+  std::vector<size_t> active = anchored;
+  active.insert(active.end(), stepped.begin(), stepped.end());
+  parallel(active.size(), [&](size_t k) {
+    const size_t i = active[k];
+    const auto anchor = legs_[i].anchors.find(to);
+    if (anchor != legs_[i].anchors.end()) {
+      restart_run(runs_[i], b, anchor->second);
+      out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, b.grey().size())};
+    } else {
+      out[i] = step_run(runs_[i], a, b, legs_[i].settings.predict_motion ? &corners[i] : nullptr);
+    }
+  });
+  frame_ = to;
+  return out;
+}
+
+}  // namespace cmocap
