@@ -29,7 +29,7 @@ void parallel(size_t count, const Work& work) {
 }  // namespace
 
 Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
-    : frames_(frames), dir_(direction >= 0 ? 1 : -1), legs_(std::move(legs)), shared_(frames) {
+    : dir_(direction >= 0 ? 1 : -1), legs_(std::move(legs)), shared_(frames) {
   if (legs_.empty()) throw InvalidArgument("sweep: no contours to track");
   frame_ = legs_.front().first;
   end_ = legs_.front().last;

@@ -40,7 +40,6 @@ class Sweep {
  private:
   bool covers(const Leg& leg, int frame) const;  // first <= frame <= last in the direction
 
-  FrameProvider& frames_;
   int dir_, frame_, end_;
   std::vector<Leg> legs_;
   std::vector<ContourRun> runs_;
