@@ -148,12 +148,12 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def(py::init<>())
       .def_readwrite("predict_motion", &TrackSettings::predict_motion,
                      "Predict motion from Lucas-Kanade corners inside (closed) or near (open) the contour. Default True.")
-      .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 21.")
+      .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 15.")
       .def_readwrite("lk_levels", &TrackSettings::lk_levels, "LK pyramid levels. Default 3.")
-      .def_readwrite("lk_iterations", &TrackSettings::lk_iterations, "LK iterations per pyramid level at most. Default 30.")
+      .def_readwrite("lk_iterations", &TrackSettings::lk_iterations, "LK iterations per pyramid level at most. Default 10.")
       .def_readwrite("lk_epsilon", &TrackSettings::lk_epsilon,
                      "LK stops on a level once an update moves a corner less than this, px. Default 0.01.")
-      .def_readwrite("max_corners", &TrackSettings::max_corners, "Corners tracked per contour. Default 400.")
+      .def_readwrite("max_corners", &TrackSettings::max_corners, "Corners tracked per contour. Default 200.")
       .def_readwrite("fb_threshold", &TrackSettings::fb_threshold,
                      "Forward-backward error above which a corner is dropped, px. Default 1.0.")
       .def_readwrite("ransac_threshold", &TrackSettings::ransac_threshold, "RANSAC inlier distance, px. Default 2.0.")

@@ -317,11 +317,11 @@ class SnakeSettings:
 class TrackSettings:
     """Per-contour tracking settings (see docs/api.md, Tracking)."""
     predict_motion: bool         # default True
-    lk_window: int               # px, default 21
+    lk_window: int               # px, default 15
     lk_levels: int               # default 3
-    lk_iterations: int           # per pyramid level at most, default 30
+    lk_iterations: int           # per pyramid level at most, default 10
     lk_epsilon: float            # px, default 0.01
-    max_corners: int             # default 400
+    max_corners: int             # default 200
     fb_threshold: float          # px, default 1.0
     ransac_threshold: float      # px, default 2.0
     feature_band: float          # px, default 15 (open contours)
