@@ -3,11 +3,13 @@
 OpenCV decoding the same frames from an H.264 file (made here with ffmpeg), and with scikit-image's
 active_contour on the same contour and frame. Also how the cost grows with points and resolution.
 
-    /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 24] [--no-alone]
+    /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 24] [--no-alone] [--set name=value ...]
 
 The 10 contours are tracked together with cmocap.track_contours (per-frame work shared), on 1 and on 2
 threads; decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
-the slow reference of one track_contour call per contour.
+the slow reference of one track_contour call per contour. The row "default, LK 21/30/400" is the default
+with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
+the same run. --set overrides TrackSettings fields of every mode (as in bench_tracking_davis.py).
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """
@@ -26,6 +28,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "build" / "addon"))
 SHARED = next((d / "shared" for d in ROOT.parents if (d / "shared" / "eval").is_dir()), ROOT.parent / "shared")
 from contour_mocap import cmocap  # noqa: E402
+from bench_tracking_davis import make_settings  # noqa: E402
 
 
 def source_frames(count, size):
@@ -94,11 +97,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--frames", type=int, default=24)
     ap.add_argument("--no-alone", action="store_true", help="skip tracking each contour with its own call")
+    ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     args = ap.parse_args()
-    fast = cmocap.TrackSettings()
+    fast = make_settings(cmocap, args.set)
     fast.segment = False  # motion prediction + snake only (open contours always run this way)
-    default = cmocap.TrackSettings()
-    modes = (("default (segment)", default), ("fast (no segment)", fast))
+    default = make_settings(cmocap, args.set)
+    earlier = make_settings(cmocap, ["lk_window=21", "lk_iterations=30", "max_corners=400"] + args.set)
+    modes = (("default (segment)", default), ("default, LK 21/30/400", earlier), ("fast (no segment)", fast))
 
     frames, outline = source_frames(args.frames, (1920, 1080))
     provider = cmocap.InMemoryFrames(frames)
@@ -114,7 +119,7 @@ def main():
             for name, s in modes:
                 t = track_seconds_per_frame(provider, starts, s, args.frames)
                 results[(name, threads)] = t
-                print(f"  track_contours, {name:18s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+                print(f"  track_contours, {name:22s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)
