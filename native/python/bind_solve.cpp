@@ -304,6 +304,7 @@ the choice for contours that track the body's edge (segments without shape fall 
       .def_readwrite("max_iterations", &LeastSquaresSettings::max_iterations)
       .def_readwrite("prior_weight", &LeastSquaresSettings::prior_weight)
       .def_readwrite("translation_prior_weight", &LeastSquaresSettings::translation_prior_weight)
+      .def_readwrite("depth_prior_weight", &LeastSquaresSettings::depth_prior_weight)
       .def_readwrite("smoothness_weight", &LeastSquaresSettings::smoothness_weight)
       .def_readwrite("loss", &LeastSquaresSettings::loss).def_readwrite("loss_scale_px", &LeastSquaresSettings::loss_scale_px)
       .def_readwrite("tolerance", &LeastSquaresSettings::tolerance)

@@ -174,6 +174,7 @@ class LeastSquaresSettings:
     max_iterations: int
     prior_weight: float
     translation_prior_weight: float
+    depth_prior_weight: float
     smoothness_weight: float
     loss: RobustLoss
     loss_scale_px: float

@@ -211,3 +211,38 @@ TEST(SolveLeastSquares, FootContactHoldsAPlantedFootOnTheGround) {
   s.feet = {rig.segment_index("upper")};  // No supersegment ends there.
   EXPECT_THROW(clean_up_foot_contacts(rig, m, s), InvalidArgument);
 }
+
+TEST(SolveLeastSquares, DepthPriorWeighsOnlyTheRootShiftAlongTheViewingRay) {
+  // At a pose whose anchors project onto the contour points and whose rotations equal the prior's, the only
+  // residuals left are the translation prior's W dt: |W dt|^2 = w^2 |dt across|^2 + w_depth^2 (dt . v)^2 for a
+  // perspective camera (v from its centre to the prior's root), w^2 |dt|^2 for an orthographic one.
+  const RigModel rig = arm_rig();
+  std::mt19937 rng(5);
+  const std::vector<ContourSetup> contours = all_contours(rig);
+  const Pose pose = random_pose_within_limits(rig, rng, 0.3);
+  Pose prior = pose;
+  const glm::dvec3 dt(0.07, -0.04, 0.11);
+  prior.root_translation -= dt;
+  RigData data;
+  forward_kinematics(rig, prior, data);
+  const glm::dvec3 v = glm::normalize(head_position(data, 0) - glm::dvec3(0.5, 0.3, 8.0));  // perspective_camera().
+  LeastSquaresSettings s;
+  s.loss = RobustLoss::None;
+  s.translation_prior_weight = 2.0;
+  s.depth_prior_weight = 50.0;
+  for (const Camera& cam : {ortho_camera(), perspective_camera()}) {
+    const SolveContext ctx(rig, cam, contours);
+    const FrameContours points = project_all(rig, pose, cam, contours);
+    const Linearisation lin = least_squares_linearise(ctx, 0, points, prior, nullptr, pose, s);
+    double sum = 0.0;
+    for (double r : lin.residuals) sum += r * r;
+    const double along = glm::dot(dt, v), across2 = glm::dot(dt, dt) - along * along;
+    const double expected = cam.view(0).perspective() ? 4.0 * across2 + 2500.0 * along * along : 4.0 * glm::dot(dt, dt);
+    EXPECT_NEAR(sum, expected, 1e-9 * expected);
+  }
+  s.depth_prior_weight = -1.0;
+  const SolveContext ctx(rig, perspective_camera(), contours);
+  Pose out = pose;
+  EXPECT_THROW(least_squares_frame(ctx, 0, project_all(rig, pose, perspective_camera(), contours), prior, nullptr, out, s),
+               InvalidArgument);
+}

@@ -31,6 +31,7 @@ struct Problem {
   std::vector<double> share;     // Per segment: its share of the block's rotation (1 unless distributed).
   int translation_cols = 0;      // 3 when the root translation is solved.
   int cols = 0;
+  glm::dvec3 depth_axis{0.0};    // The camera's viewing direction at the prior's root (unit).
   const Pose& prior;
   const Pose* previous;
   const LeastSquaresSettings& settings;
@@ -41,12 +42,12 @@ Problem make_problem(const SolveContext& ctx, int frame, const FrameContours& po
   ctx.check_frame(points, frame);
   check_pose(ctx.model(), prior);
   if (previous) check_pose(ctx.model(), *previous);
-  for (double w : {settings.prior_weight, settings.translation_prior_weight, settings.smoothness_weight,
-                   settings.loss_scale_px})
+  for (double w : {settings.prior_weight, settings.translation_prior_weight, settings.depth_prior_weight,
+                   settings.smoothness_weight, settings.loss_scale_px})
     if (!(w >= 0.0) || !std::isfinite(w)) throw InvalidArgument("least squares: weights must be finite and >= 0");
   if (settings.loss != RobustLoss::None && !(settings.loss_scale_px > 0.0))
     throw InvalidArgument("least squares: loss_scale_px must be > 0");
-  Problem p{ctx, ctx.camera().view(frame), {}, {}, {}, {}, 0, 0, prior, previous, settings};
+  Problem p{ctx, ctx.camera().view(frame), {}, {}, {}, {}, 0, 0, {}, prior, previous, settings};
   const int n = ctx.model().segment_count();
   std::vector<char> is_active(static_cast<size_t>(n), 0);
   for (size_t c = 0; c < points.size(); ++c) {
@@ -59,6 +60,11 @@ Problem make_problem(const SolveContext& ctx, int frame, const FrameContours& po
     }
   }
   p.translation_cols = settings.solve_root_translation ? 3 : 0;
+  if (p.translation_cols) {
+    RigData prior_data;
+    forward_kinematics(ctx.model(), prior, prior_data);
+    p.depth_axis = glm::normalize(p.view.view_direction(head_position(prior_data, 0)));
+  }
   p.column.assign(static_cast<size_t>(n), -1);
   p.share.assign(static_cast<size_t>(n), 1.0);
   // A distribute supersegment with any active joint becomes one block over all its joints.
@@ -191,13 +197,17 @@ void visit_residuals(const Problem& p, const Pose& pose, const RigData& data, Si
   rotation_rows(p.prior, p.settings.prior_weight);
   if (p.previous) rotation_rows(*p.previous, p.settings.smoothness_weight);
   if (p.translation_cols) {
+    // W (t - prior_t) with W = w (I - v v^T) + w_depth v v^T (v the depth axis): a perspective camera sees
+    // the root's depth only through the image scale, which turning limbs out of the image plane mimics, so
+    // depth gets its own, stronger prior. Orthographic depth is invisible: the translation prior alone pins it.
     const double w = p.settings.translation_prior_weight;
-    if (w > 0.0) {
-      const glm::dvec3 dt = pose.root_translation - p.prior.root_translation;
+    const double wd = p.view.perspective() ? p.settings.depth_prior_weight : w;
+    if (w > 0.0 || wd > 0.0) {
+      const glm::dvec3 dt = pose.root_translation - p.prior.root_translation, v = p.depth_axis;
       for (int k = 0; k < 3; ++k) {
-        glm::dvec3 d(0.0);
-        d[k] = w;
-        sink.row(w * dt[k], 0, d);
+        glm::dvec3 d = (wd - w) * v[k] * v;  // Row k of the symmetric W.
+        d[k] += w;
+        sink.row(glm::dot(d, dt), 0, d);
       }
     }
   }

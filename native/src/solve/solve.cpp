@@ -145,6 +145,7 @@ Motion solve_motion(const SolveContext& ctx, const std::vector<int>& key_frames,
     SolveSettings adapted = settings;
     LeastSquaresSettings& a = adapted.least_squares;
     a.translation_prior_weight = ls.prior_weight > 0.0 ? ls.translation_prior_weight * weight / ls.prior_weight : weight;
+    a.depth_prior_weight = ls.prior_weight > 0.0 ? ls.depth_prior_weight * weight / ls.prior_weight : weight;
     a.prior_weight = a.smoothness_weight = weight;
     out = solve_pass(ctx, key_frames, prior, first_frame, frames, adapted, stats);
   }

@@ -56,6 +56,9 @@ struct LeastSquaresSettings {
   int max_iterations = 10;
   double prior_weight = 10.0;              // px per radian of deviation from the key-frame interpolation.
   double translation_prior_weight = 10.0;  // px per rig unit of root deviation from the interpolation.
+  // Perspective cameras: px per rig unit of root deviation along the viewing direction (replaces the weight
+  // above along it). Depth shows only as image scale, which limbs turning out of the image plane mimic.
+  double depth_prior_weight = 1000.0;
   double smoothness_weight = 10.0;         // px per radian of change from the previous solved frame.
   RobustLoss loss = RobustLoss::Cauchy;
   double loss_scale_px = 3.0;
@@ -68,7 +71,7 @@ struct LeastSquaresSettings {
   // error), then solve again with prior and smoothness weights set to noise / prior_deviation_rad (the weights
   // of a Gaussian prior whose rotations deviate by prior_deviation_rad from the interpolation), at least
   // min_adapted_weight (and at least prior_weight when any anchor is fixed: their depth error is invisible in
-  // the residuals). The translation prior keeps its ratio to the prior weight. Perfect contours then lean on
+  // the residuals). The translation and depth priors keep their ratios to the prior weight. Perfect contours then lean on
   // the contours, noisy ones on the key frames.
   bool adapt_prior_to_noise = true;
   double prior_deviation_rad = 0.04;
