@@ -2,7 +2,8 @@
 // Whole-body least squares (beyond the paper): Levenberg-Marquardt over the root translation and the state
 // rotations of every segment that carries anchors or lies proximal to one, minimising
 //   sum_c w_c rho(|project(anchor) - point|)                    (robust reprojection, px)
-// + sum_s |prior_weight log(prior_s^-1 S_s)|^2 + |translation_prior_weight (t - prior_t)|^2
+// + sum_s |prior_weight log(prior_s^-1 S_s)|^2 + |W (t - prior_t)|^2   (W: translation_prior_weight, and
+//   depth_prior_weight along the viewing direction for a perspective camera)
 // + sum_s |smoothness_weight log(previous_s^-1 S_s)|^2           (when a previous frame is given)
 // with joint limits enforced by projecting every trial step onto them. Rotations are updated on the right,
 // S <- S exp(delta), so delta is a rotation vector in the segment's own frame.
