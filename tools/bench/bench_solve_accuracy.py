@@ -419,6 +419,8 @@ def main():
     parser.add_argument("--methods", help="semicolon-separated substrings of the method names to run")
     parser.add_argument("--prior-deviation", type=float, help="least squares prior_deviation_rad (noise-adapted prior)")
     parser.add_argument("--min-weight", type=float, help="least squares min_adapted_weight")
+    parser.add_argument("--depth-prior", type=float, help="least squares depth_prior_weight (perspective: the root's "
+                        "shift along the viewing ray; 10 = the translation prior, as before it existed)")
     parser.add_argument("--fixed-prior", action="store_true", help="least squares: no noise-adapted prior weights")
     parser.add_argument("--diagnose-anchors", action="store_true",
                         help="horse walk, orthographic, perfect contours: least squares with the paper's anchors and "
@@ -427,7 +429,8 @@ def main():
     ls_options = {"prior_weight": args.prior, "smoothness_weight": args.smooth, "loss_scale_px": args.loss_scale,
                   "loss": args.loss, "filter_sigma": args.filter_sigma,
                   "adapt_prior_to_noise": False if args.fixed_prior else None,
-                  "prior_deviation_rad": args.prior_deviation, "min_adapted_weight": args.min_weight}
+                  "prior_deviation_rad": args.prior_deviation, "min_adapted_weight": args.min_weight,
+                  "depth_prior_weight": args.depth_prior}
     sys.path.insert(0, str(pathlib.Path(args.build) / "addon"))
     from contour_mocap import cmocap as cm
 

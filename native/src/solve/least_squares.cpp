@@ -31,7 +31,7 @@ struct Problem {
   std::vector<double> share;     // Per segment: its share of the block's rotation (1 unless distributed).
   int translation_cols = 0;      // 3 when the root translation is solved.
   int cols = 0;
-  glm::dvec3 depth_axis{0.0};    // The camera's viewing direction at the prior's root (unit).
+  glm::dvec3 depth_axis{0.0};    // Perspective: the viewing direction at the prior's root (unit).
   const Pose& prior;
   const Pose* previous;
   const LeastSquaresSettings& settings;
@@ -60,7 +60,7 @@ Problem make_problem(const SolveContext& ctx, int frame, const FrameContours& po
     }
   }
   p.translation_cols = settings.solve_root_translation ? 3 : 0;
-  if (p.translation_cols) {
+  if (p.translation_cols && p.view.perspective()) {
     RigData prior_data;
     forward_kinematics(ctx.model(), prior, prior_data);
     p.depth_axis = glm::normalize(p.view.view_direction(head_position(prior_data, 0)));
