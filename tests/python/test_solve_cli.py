@@ -52,3 +52,12 @@ def test_cli_reports_bad_jobs_with_exit_code_2(tmp_path):
                             env={"PYTHONPATH": str(pathlib.Path(solve_cli.__file__).parents[2])})
     assert result.returncode == 2
     assert "unknown keys ['colour']" in result.stderr
+
+
+def test_cli_passes_the_depth_prior_weight_to_the_solver(tmp_path, capsys):
+    job = make_job(tmp_path)
+    doc = json.loads(job.read_text())
+    doc["settings"]["depth_prior_weight"] = -1.0  # the solver refuses a negative weight: proof it got there
+    job.write_text(json.dumps(doc))
+    assert solve_cli.main([str(job), "--out", str(tmp_path / "x.json")]) == 2
+    assert "weights must be finite and >= 0" in capsys.readouterr().err  # not "unknown keys"

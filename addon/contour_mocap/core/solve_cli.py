@@ -20,7 +20,8 @@ _CAMERA_KEYS = {"projection", "focal_length_mm", "ortho_scale", "sensor_width_mm
                 "shift", "resolution", "pixel_aspect", "poses"}
 _CONTOUR_KEYS = {"name", "pull", "scope", "anchor_segment", "anchor_supersegment", "anchor_depth", "distal_from",
                  "ik_supersegment", "weight", "anchor_frames", "points"}
-_SETTING_KEYS = {"method", "interpolation", "prior_weight", "smoothness_weight", "translation_prior_weight", "loss",
+_SETTING_KEYS = {"method", "interpolation", "prior_weight", "smoothness_weight", "translation_prior_weight",
+                 "depth_prior_weight", "loss",
                  "loss_scale_px", "max_iterations", "pull_max_sweeps", "filter_sigma_frames"}
 
 
@@ -65,7 +66,8 @@ def _settings(cm, spec, method_override):
     s.method = _enum(cm.SolveMethod, method_override or spec.get("method", "LEAST_SQUARES"), "settings.method")
     s.interpolation = _enum(cm.KeyInterpolation, spec.get("interpolation", "SMOOTH"), "settings.interpolation")
     ls = s.least_squares
-    for key in ("prior_weight", "smoothness_weight", "translation_prior_weight", "loss_scale_px", "max_iterations"):
+    for key in ("prior_weight", "smoothness_weight", "translation_prior_weight", "depth_prior_weight", "loss_scale_px",
+                "max_iterations"):
         if key in spec:
             setattr(ls, key, spec[key])
     if "loss" in spec:
