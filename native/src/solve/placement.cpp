@@ -6,6 +6,16 @@
 
 namespace cmocap::solve {
 
+namespace {
+
+// The outline point of an outline anchor in the current pose, seen from the camera.
+OutlinePoint outline_of(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor) {
+  const size_t s = static_cast<size_t>(anchor.segment);
+  return outline_point(model.segments[s], anchor.along, anchor.side, local_eye(view, data.world[s]));
+}
+
+}  // namespace
+
 PlacedAnchor place_anchor(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor) {
   const glm::dmat4& w = data.world[static_cast<size_t>(anchor.segment)];
   PlacedAnchor out;
@@ -13,8 +23,7 @@ PlacedAnchor place_anchor(const RigModel& model, const RigData& data, const Came
     out.world = glm::dvec3(w * glm::dvec4(anchor.local, 1.0));
     return out;
   }
-  const OutlinePoint p =
-      outline_point(model.segments[static_cast<size_t>(anchor.segment)], anchor.along, anchor.side, local_eye(view, w));
+  const OutlinePoint p = outline_of(model, data, view, anchor);
   const glm::dmat3 r(w);
   out.world = glm::dvec3(w * glm::dvec4(p.local, 1.0));
   out.slides = p.grazing;
@@ -25,9 +34,7 @@ PlacedAnchor place_anchor(const RigModel& model, const RigData& data, const Came
 
 glm::dvec3 anchor_local(const RigModel& model, const RigData& data, const CameraView& view, const Anchor& anchor) {
   if (anchor.kind != AnchorKind::Outline) return anchor.local;
-  return outline_point(model.segments[static_cast<size_t>(anchor.segment)], anchor.along, anchor.side,
-                       local_eye(view, data.world[static_cast<size_t>(anchor.segment)]))
-      .local;
+  return outline_of(model, data, view, anchor).local;
 }
 
 FrameContours project_anchors(const SolveContext& ctx, int frame, const Pose& pose) {

@@ -111,7 +111,7 @@ Points untangle_contour(const Points& points, double spacing_weight, double even
                      static_cast<int>(std::ceil(hi.x - lo.x)) + 5, static_cast<int>(std::ceil(hi.y - lo.y)) + 5);
   cv::Mat region = contour_region_mask(points, true, 0.0, box);
   // Hairline spurs (a point pulled out and back) are not part of the region.
-  cv::morphologyEx(region, region, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(3, 3)));
+  cv::morphologyEx(region, region, cv::MORPH_OPEN, disc_element(1.0));
   std::vector<std::vector<cv::Point>> blobs;
   cv::findContours(region, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {

@@ -17,10 +17,6 @@ constexpr float kFloor = 1e-4f;           // probability floor: an unseen colour
 constexpr int kMinPixels = 32;
 constexpr double kMaxModelPixels = 40000.0;  // pixels of a box learned at full resolution
 
-cv::Mat disc(double radius) {
-  const int r = std::max(1, static_cast<int>(std::lround(radius)));
-  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
-}
 
 cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
   if (cv::countNonZero(mask) < kMinPixels) return {};
@@ -53,9 +49,9 @@ ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double 
   const cv::Rect roi(0, 0, image.cols, image.rows);
   const cv::Mat inside = contour_region_mask(local, true, 0.0, roi);
   cv::Mat core, near, far;
-  if (inset > 0.0) cv::erode(inside, core, disc(inset / step)); else core = inside;
-  cv::dilate(inside, near, disc(band_near / step));
-  cv::dilate(inside, far, disc(band_far / step));
+  if (inset > 0.0) cv::erode(inside, core, disc_element(inset / step)); else core = inside;
+  cv::dilate(inside, near, disc_element(band_near / step));
+  cv::dilate(inside, far, disc_element(band_far / step));
   model.inside = normalised_histogram(image, core);
   model.outside = normalised_histogram(image, far & ~near);
   if (model.empty()) model = ColourModel{};

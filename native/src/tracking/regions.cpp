@@ -37,4 +37,9 @@ cv::Mat contour_region_mask(const Points& points, bool closed, double band, cv::
   return mask;
 }
 
+cv::Mat disc_element(double radius) {
+  const int r = std::max(1, static_cast<int>(std::lround(radius)));
+  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+}
+
 }  // namespace cmocap

@@ -27,10 +27,6 @@ class FixedRng {
 };
 
 
-cv::Mat disc(double radius) {
-  const int r = std::max(1, static_cast<int>(std::lround(radius)));
-  return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
-}
 
 cv::Mat filled(const Points& points, cv::Rect roi) {
   cv::Mat inside = cv::Mat::zeros(roi.size(), CV_8U);
@@ -91,7 +87,7 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
   const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels);
   const cv::Rect roi(0, 0, ws.image.cols, ws.image.rows);
   cv::Mat inside;
-  cv::erode(filled(ws.to_local(points), roi), inside, disc(1.0));  // boundary pixels mix both colours
+  cv::erode(filled(ws.to_local(points), roi), inside, disc_element(1.0));  // boundary pixels mix both colours
   cv::Mat labels(roi.size(), CV_8U, cv::Scalar(cv::GC_BGD));
   labels.setTo(cv::GC_FGD, inside);
   cv::Mat background;
@@ -120,8 +116,8 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
 
   const cv::Mat inside = filled(local, roi);
   cv::Mat grown, shrunk;
-  cv::dilate(inside, grown, disc(band));
-  cv::erode(inside, shrunk, disc(band));
+  cv::dilate(inside, grown, disc_element(band));
+  cv::erode(inside, shrunk, disc_element(band));
   cv::Mat labels(roi.size(), CV_8U, cv::Scalar(cv::GC_BGD));
   labels.setTo(cv::GC_PR_BGD, grown);
   labels.setTo(cv::GC_PR_FGD, inside);
@@ -148,7 +144,7 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
     return out;  // degenerate colour statistics (e.g. a flat image): keep the prediction
   }
   cv::Mat fg = (labels == cv::GC_FGD) | (labels == cv::GC_PR_FGD);
-  cv::morphologyEx(fg, fg, cv::MORPH_OPEN, disc(1.0));
+  cv::morphologyEx(fg, fg, cv::MORPH_OPEN, disc_element(1.0));
 
   std::vector<std::vector<cv::Point>> blobs;
   cv::findContours(fg, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);

@@ -18,4 +18,7 @@ std::vector<cv::Point> integer_polyline(const Points& points, cv::Point offset);
 // of the polyline (open contours: the band only).
 cv::Mat contour_region_mask(const Points& points, bool closed, double band, cv::Rect roi);
 
+// Elliptic structuring element of radius `radius` px (rounded, at least 1) for erosion and dilation.
+cv::Mat disc_element(double radius);
+
 }  // namespace cmocap
