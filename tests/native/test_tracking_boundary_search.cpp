@@ -61,9 +61,31 @@ TEST(ColourModel, LogRatioIsNegativeOnTheObjectAndPositiveAround) {
   // Blending the outside towards another model's moves it by the weight.
   const cmocap::ColourModel other =
       cmocap::learn_colour_model(image, ellipse(kCentre, 20.0, 20.0, 32), 2.0, 4.0, 10.0);
-  const cmocap::ColourModel half = cmocap::blend_outside(model, other, 0.5);
+  const cmocap::ColourModel half = cmocap::blend_outside(model, other.outside, 0.5);
   EXPECT_LT(cv::norm(half.outside, 0.5 * (model.outside + other.outside), cv::NORM_INF), 1e-6);
   EXPECT_EQ(cv::norm(half.inside, model.inside, cv::NORM_INF), 0.0);
+}
+
+// Rings of four flat colours around a disc of radius 40: the band 6..24 px outside the contour (radii 46..64)
+// holds the third colour only, the inside the first; at a quarter resolution (a 4x larger scene) the same.
+TEST(ColourModel, TheOutsideBandIsTheRingsAtThoseDistances) {
+  for (const int scale : {1, 4}) {
+    const int size = 200 * scale;
+    const cv::Point c(size / 2, size / 2);
+    cv::Mat image(size, size, CV_8UC3, cv::Scalar(250, 250, 250));                            // beyond 70
+    cv::circle(image, c, 70 * scale, cv::Scalar(30, 200, 30), cv::FILLED);                    // 46..70
+    cv::circle(image, c, 46 * scale, cv::Scalar(200, 30, 30), cv::FILLED);                    // 40..46
+    cv::circle(image, c, 40 * scale, cv::Scalar(30, 30, 200), cv::FILLED);                    // the disc
+    const Points contour = ellipse({size / 2.0, size / 2.0}, 40.0 * scale, 40.0 * scale, 90);
+    const cmocap::ColourModel model = cmocap::learn_colour_model(image, contour, 2.0 * scale, 6.0 * scale, 24.0 * scale);
+    ASSERT_FALSE(model.empty());
+    const auto share = [](const cv::Mat& hist, cv::Vec3b bgr) { return hist.at<float>(bgr[0] >> 4, bgr[1] >> 4, bgr[2] >> 4); };
+    EXPECT_GT(share(model.inside, {30, 30, 200}), 0.99f) << "scale " << scale;
+    EXPECT_GT(share(model.outside, {30, 200, 30}), 0.97f) << "scale " << scale;
+    // The surroundings alone are the same histogram.
+    const cv::Mat outside = cmocap::learn_surroundings(image, contour, 6.0 * scale, 24.0 * scale);
+    EXPECT_EQ(cv::norm(outside, model.outside, cv::NORM_INF), 0.0);
+  }
 }
 
 TEST(ColourModel, TooSmallAContourGivesAnEmptyModel) {

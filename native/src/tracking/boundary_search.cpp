@@ -241,7 +241,7 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   // by a few px only, which changes a 6-25 px band's colours little.
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
   const ColourModel model =
-      blend_outside(key_model, learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band), s.background_update);
+      blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band), s.background_update);
   const BoundarySearch first = search_once(bgr, prior, model, s, s.search_range);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.

@@ -32,37 +32,67 @@ cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
 
 }  // namespace
 
+namespace {
+
+// The contour's box at the learning resolution: subsampled by an integer step (no colour mixing) when the box
+// is large, since histograms need no more pixels; `inside` is the contour's filled region there.
+struct LearningView {
+  cv::Mat image, inside;
+  int step = 1;
+  bool empty() const { return image.empty(); }
+};
+
+LearningView learning_view(const cv::Mat& bgr, const Points& points, double band_far) {
+  LearningView view;
+  const cv::Rect box = contour_box(points, band_far + 2.0, bgr.size());
+  if (box.width < 4 || box.height < 4) return view;
+  view.step = std::max(1, static_cast<int>(std::floor(std::sqrt(box.area() / kMaxModelPixels))));
+  Points local(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    local[i] = (points[i] - glm::dvec2(box.x, box.y)) / static_cast<double>(view.step);
+  if (view.step > 1)
+    cv::resize(bgr(box), view.image, cv::Size(box.width / view.step, box.height / view.step), 0, 0, cv::INTER_NEAREST);
+  else
+    view.image = bgr(box);
+  view.inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, view.image.cols, view.image.rows));
+  return view;
+}
+
+// Pixels `near`..`far` px outside the region (px of the full frame): thresholds of one distance transform,
+// whatever the band's width (a dilation's cost grows with its radius).
+cv::Mat band_outside(const LearningView& view, double near, double far) {
+  cv::Mat distance;
+  cv::distanceTransform(~view.inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const double step = static_cast<double>(view.step);
+  const double r_near = std::max(1.0, std::round(near / step)), r_far = std::max(1.0, std::round(far / step));
+  return (distance > r_near) & (distance <= r_far);
+}
+
+}  // namespace
+
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
                                double band_far) {
   ColourModel model;
-  const cv::Rect box = contour_box(points, band_far + 2.0, bgr.size());
-  if (box.width < 4 || box.height < 4) return model;
-  // Subsampled by an integer step (no colour mixing) when the box is large: histograms need no more pixels.
-  const int step = std::max(1, static_cast<int>(std::floor(std::sqrt(box.area() / kMaxModelPixels))));
-  Points local(points.size());
-  for (size_t i = 0; i < points.size(); ++i) local[i] = (points[i] - glm::dvec2(box.x, box.y)) / static_cast<double>(step);
-  cv::Mat image;
-  if (step > 1)
-    cv::resize(bgr(box), image, cv::Size(box.width / step, box.height / step), 0, 0, cv::INTER_NEAREST);
-  else
-    image = bgr(box);
-  const cv::Rect roi(0, 0, image.cols, image.rows);
-  const cv::Mat inside = contour_region_mask(local, true, 0.0, roi);
-  cv::Mat core, near, far;
-  if (inset > 0.0) cv::erode(inside, core, disc_element(inset / step)); else core = inside;
-  cv::dilate(inside, near, disc_element(band_near / step));
-  cv::dilate(inside, far, disc_element(band_far / step));
-  model.inside = normalised_histogram(image, core);
-  model.outside = normalised_histogram(image, far & ~near);
+  const LearningView view = learning_view(bgr, points, band_far);
+  if (view.empty()) return model;
+  cv::Mat core;
+  if (inset > 0.0) cv::erode(view.inside, core, disc_element(inset / view.step)); else core = view.inside;
+  model.inside = normalised_histogram(view.image, core);
+  model.outside = normalised_histogram(view.image, band_outside(view, band_near, band_far));
   if (model.empty()) model = ColourModel{};
   return model;
 }
 
-ColourModel blend_outside(const ColourModel& model, const ColourModel& fresh, double weight) {
-  if (fresh.empty() || model.empty()) return model;
+cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far) {
+  const LearningView view = learning_view(bgr, points, band_far);
+  return view.empty() ? cv::Mat() : normalised_histogram(view.image, band_outside(view, band_near, band_far));
+}
+
+ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight) {
+  if (fresh_outside.empty() || model.empty()) return model;
   const double w = std::clamp(weight, 0.0, 1.0);
   ColourModel out{model.inside, cv::Mat()};
-  cv::addWeighted(model.outside, 1.0 - w, fresh.outside, w, 0.0, out.outside);
+  cv::addWeighted(model.outside, 1.0 - w, fresh_outside, w, 0.0, out.outside);
   return out;
 }
 

@@ -22,9 +22,13 @@ struct ColourModel {
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
                                double band_far);
 
-// The model with its outside histogram blended towards `fresh`'s: (1 - weight) * model + weight * fresh, so
-// that background appearing later (the object moved on) is known. weight in [0, 1].
-ColourModel blend_outside(const ColourModel& model, const ColourModel& fresh, double weight);
+// The outside histogram alone (as learn_colour_model's), for relearning the surroundings each frame; empty
+// when the band has too few pixels.
+cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far);
+
+// The model with its outside histogram blended towards `fresh_outside`: (1 - weight) * model + weight * fresh,
+// so that background appearing later (the object moved on) is known. weight in [0, 1].
+ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight);
 
 // outside_log_ratio (below), clipped to +-clip, interpolated bilinearly at the positions (map_x, map_y)
 // (CV_32F, any shape, pixel coordinates of `bgr`, clamped to the image): the same as sampling the whole map,
