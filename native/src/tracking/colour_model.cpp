@@ -38,6 +38,7 @@ namespace {
 // is large, since histograms need no more pixels; `inside` is the contour's filled region there.
 struct LearningView {
   cv::Mat image, inside;
+  std::vector<cv::Point> polyline;  // the contour in the view's pixels
   int step = 1;
   bool empty() const { return image.empty(); }
 };
@@ -55,17 +56,21 @@ LearningView learning_view(const cv::Mat& bgr, const Points& points, double band
   else
     view.image = bgr(box);
   view.inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, view.image.cols, view.image.rows));
+  view.polyline = integer_polyline(local, {0, 0});
   return view;
 }
 
-// Pixels `near`..`far` px outside the region (px of the full frame): thresholds of one distance transform,
-// whatever the band's width (a dilation's cost grows with its radius).
+// Pixels `near`..`far` px outside the region (px of the full frame): the contour drawn with round-capped
+// lines as wide as the band's edges, which costs the band's area only (a dilation's grows with its radius).
 cv::Mat band_outside(const LearningView& view, double near, double far) {
-  cv::Mat distance;
-  cv::distanceTransform(~view.inside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const double step = static_cast<double>(view.step);
-  const double r_near = std::max(1.0, std::round(near / step)), r_far = std::max(1.0, std::round(far / step));
-  return (distance > r_near) & (distance <= r_far);
+  const auto width = [step](double r) { return std::max(1, static_cast<int>(std::lround(2.0 * r / step))); };
+  cv::Mat band = cv::Mat::zeros(view.inside.size(), CV_8U);
+  const std::vector<std::vector<cv::Point>> poly{view.polyline};
+  cv::polylines(band, poly, true, 255, width(far));
+  cv::polylines(band, poly, true, 0, width(near));
+  band.setTo(0, view.inside);
+  return band;
 }
 
 }  // namespace
@@ -103,7 +108,11 @@ std::vector<float> ratio_table(const ColourModel& model) {
   std::vector<float> table(static_cast<size_t>(kBins * kBins * kBins));
   const float* in = model.inside.ptr<float>();
   const float* bg = model.outside.ptr<float>();
-  for (size_t k = 0; k < table.size(); ++k) table[k] = std::log((bg[k] + kFloor) / (in[k] + kFloor));
+  for (size_t k = 0; k < table.size(); ++k) {
+    const float r = std::log((bg[k] + kFloor) / (in[k] + kFloor));
+    // Equal shares normalised from different pixel counts differ by float rounding: that is no evidence.
+    table[k] = std::abs(r) < 1e-5f ? 0.0f : r;
+  }
   return table;
 }
 
