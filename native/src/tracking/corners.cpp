@@ -24,36 +24,34 @@ std::vector<cv::Point2f> select_corners(const TiledMap& strength, cv::Rect roi, 
                                         double quality, double min_distance) {
   std::vector<cv::Point2f> corners;
   if (roi.width < 3 || roi.height < 3 || max_corners <= 0) return corners;
-  // The strongest corner under the mask sets the quality threshold (as cv::goodFeaturesToTrack does).
-  float best = 0.0f;
-  strength.for_each_tile(roi, [&](const cv::Mat& values, cv::Rect part) {
-    for (int y = 0; y < part.height; ++y) {
-      const float* v = values.ptr<float>(y);
-      const uchar* m = mask.ptr<uchar>(part.y - roi.y + y) + (part.x - roi.x);
-      for (int x = 0; x < part.width; ++x)
-        if (m[x]) best = std::max(best, v[2 * x]);
-    }
-  });
-  const double threshold = best * quality;
-
-  // Candidates: the map's local maxima above the threshold, off the box's outermost pixels. (A pixel above
-  // the threshold is a local maximum of the thresholded map exactly when it is one of the map, so the
-  // frame's shared flags serve every contour.)
+  // One pass over the masked pixels of the tiles the mask meets: the strongest corner under the mask sets the
+  // quality threshold (as cv::goodFeaturesToTrack does); candidates are the map's local maxima, off the box's
+  // outermost pixels. (A pixel above the threshold is a local maximum of the thresholded map exactly when it
+  // is one of the map, so the frame's shared flags serve every contour.)
   struct Candidate {
     float value;
     int x, y;
   };
   std::vector<Candidate> candidates;
-  const cv::Rect interior(roi.x + 1, roi.y + 1, roi.width - 2, roi.height - 2);
-  strength.for_each_tile(interior, [&](const cv::Mat& values, cv::Rect part) {
+  float best = 0.0f;
+  const auto masked = [&](cv::Rect part) { return cv::countNonZero(mask(part - roi.tl())) > 0; };
+  strength.for_each_tile(roi, [&](const cv::Mat& values, cv::Rect part) {
     for (int y = 0; y < part.height; ++y) {
       const float* v = values.ptr<float>(y);
       const int ry = part.y - roi.y + y, rx = part.x - roi.x;
       const uchar* m = mask.ptr<uchar>(ry) + rx;
-      for (int x = 0; x < part.width; ++x)
-        if (m[x] && v[2 * x + 1] != 0.0f && v[2 * x] > threshold) candidates.push_back({v[2 * x], rx + x, ry});
+      const bool row_inside = ry > 0 && ry + 1 < roi.height;
+      for (int x = 0; x < part.width; ++x) {
+        if (!m[x]) continue;
+        best = std::max(best, v[2 * x]);
+        if (row_inside && v[2 * x + 1] != 0.0f && v[2 * x] > 0.0f && rx + x > 0 && rx + x + 1 < roi.width)
+          candidates.push_back({v[2 * x], rx + x, ry});
+      }
     }
-  });
+  }, masked);
+  const double threshold = best * quality;
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return !(c.value > threshold); }),
+                   candidates.end());
   // Strongest first; equal strengths in reverse scan order, as OpenCV's sort by address does. Only as many
   // are sorted as the minimum distance is likely to need (sorting all local maxima of a big region costs
   // more than the rest together); the remainder is sorted only if those run out.

@@ -40,7 +40,8 @@ std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points,
   if (roi.width < 3 || roi.height < 3) return {};
   // Closed contours: corners inside only (outside is background moving its own way); open ones: both sides.
   cv::Mat mask = contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi);
-  if (closed) cv::erode(mask, mask, disc_element(2.0));
+  // 2 px in from the outline (a round-capped line over it: the cost of the outline, not of the region).
+  if (closed) cv::polylines(mask, std::vector<std::vector<cv::Point>>{integer_polyline(points, roi.tl())}, true, 0, 5);
   // Shi-Tomasi corners (5 px blocks, quality 0.005 of the best, 4 px apart) from the frame's shared map.
   return select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
 }

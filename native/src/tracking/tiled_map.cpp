@@ -50,10 +50,12 @@ float TiledMap::bilinear(double x, double y, int c) const {
   return static_cast<float>((1 - ay) * top + ay * bottom);
 }
 
-void TiledMap::for_each_tile(cv::Rect box, const std::function<void(const cv::Mat&, cv::Rect)>& visit) const {
+void TiledMap::for_each_tile(cv::Rect box, const std::function<void(const cv::Mat&, cv::Rect)>& visit,
+                             const std::function<bool(cv::Rect)>& wanted) const {
   for (int ty = box.y / tile_; ty <= (box.br().y - 1) / tile_; ++ty)
     for (int tx = box.x / tile_; tx <= (box.br().x - 1) / tile_; ++tx) {
       const cv::Rect part = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & box;
+      if (wanted && !wanted(part)) continue;
       visit(tile(tx, ty)(part - cv::Point(tx * tile_, ty * tile_)), part);
     }
 }

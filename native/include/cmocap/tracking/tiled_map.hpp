@@ -31,7 +31,9 @@ class TiledMap {
   void copy(cv::Rect box, int c, cv::Mat& out) const;
   // Calls visit(values, part) for each tile meeting `box` (inside the frame): `part` the image pixels of the
   // tile inside the box, `values` (CV_32FC(channels)) the map on exactly those pixels.
-  void for_each_tile(cv::Rect box, const std::function<void(const cv::Mat& values, cv::Rect part)>& visit) const;
+  // With `wanted`, tiles whose part it rejects are skipped (and not computed).
+  void for_each_tile(cv::Rect box, const std::function<void(const cv::Mat& values, cv::Rect part)>& visit,
+                     const std::function<bool(cv::Rect part)>& wanted = {}) const;
 
   cv::Size size() const { return grey_.size(); }
   int channels() const { return channels_; }
