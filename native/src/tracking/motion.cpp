@@ -100,7 +100,7 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   cv::Mat h;
   std::vector<uchar> inlier;
   if (src.size() >= 12) {
-    h = cv::findHomography(src, dst, cv::RANSAC, s.ransac_threshold, inlier, 2000, 0.995);
+    h = cv::findHomography(src, dst, cv::RHO, s.ransac_threshold, inlier, 2000, 0.995);
     if (!plausible(h)) h.release();
   }
   if (h.empty() && src.size() >= 3) {
