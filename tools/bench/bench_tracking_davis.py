@@ -5,11 +5,13 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
-        [--variant reversed|every2|reversed-every2]
+        [--variant reversed|every2|reversed-every2] [--size WxH]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second frame (twice the motion per step). The variant
-is a temporary folder of links to the sequence's files, renumbered.
+is a temporary folder of links to the sequence's files, renumbered. --size resamples the frames (bicubic)
+and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tracker's results hold there
+(the protocol's tolerance grows with the image diagonal).
 
 --set overrides TrackSettings fields (snake.name for SnakeSettings), e.g. --set segment=0 --set snake.iterations=5.
 Skips (exit 0) when ../shared is absent.
@@ -41,6 +43,19 @@ def variant_sequence(seq_dir, variant, workdir):
         (out / sub).mkdir(parents=True)
         for k, i in enumerate(order):
             (out / sub / f"{k:05d}{files[i].suffix}").symlink_to(files[i].resolve())
+    return str(out)
+
+
+def resized_sequence(seq_dir, size, workdir):
+    """A copy of seq_dir with frames and masks resampled to `size` (width, height)."""
+    import cv2
+    seq = pathlib.Path(seq_dir)
+    out = pathlib.Path(workdir) / f"{seq.name}-{size[0]}x{size[1]}"
+    for sub, interpolation in (("frames", cv2.INTER_CUBIC), ("masks", cv2.INTER_NEAREST)):
+        (out / sub).mkdir(parents=True)
+        for f in sorted((seq / sub).glob("*")):
+            cv2.imwrite(str(out / sub / f.name), cv2.resize(cv2.imread(str(f)), size, interpolation=interpolation),
+                        [cv2.IMWRITE_JPEG_QUALITY, 95])
     return str(out)
 
 
@@ -85,14 +100,17 @@ def main():
     ap.add_argument("--json", help="write the full results here")
     ap.add_argument("--no-baselines", action="store_true")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
+    ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     args = ap.parse_args()
     if not (SHARED / "eval" / "contour_protocol.py").exists() or not pathlib.Path(args.sequence).is_dir():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
         return 0
+    workdir = tempfile.TemporaryDirectory()
     if args.variant:
-        workdir = tempfile.TemporaryDirectory()
         args.sequence = variant_sequence(args.sequence, args.variant, workdir.name)
+    if args.size:
+        args.sequence = resized_sequence(args.sequence, tuple(int(v) for v in args.size.split("x")), workdir.name)
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     import numpy as np
