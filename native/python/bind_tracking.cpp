@@ -146,6 +146,9 @@ Units are pixels and iterations; defaults work on real 480p-1080p footage.)doc")
 Per-contour tracking settings: motion prediction (LK + RANSAC + local residual), appearance refinement of
 closed contours (GrabCut in a band, points assigned in order), then the snake (`snake_settings`).)doc")
       .def(py::init<>())
+      .def_readwrite("working_size", &TrackSettings::working_size,
+                     "Longer side of the image the contour is tracked on, px: larger frames are scaled down to it "
+                     "and every px setting is in its pixels (0: the clip's own pixels). Default 960.")
       .def_readwrite("predict_motion", &TrackSettings::predict_motion,
                      "Predict motion from Lucas-Kanade corners inside (closed) or near (open) the contour. Default True.")
       .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 15.")

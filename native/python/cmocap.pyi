@@ -327,6 +327,7 @@ class SnakeSettings:
 
 class TrackSettings:
     """Per-contour tracking settings (see docs/api.md, Tracking)."""
+    working_size: int            # px (longer side tracked on; px settings are its pixels; 0: clip's), default 960
     predict_motion: bool         # default True
     lk_window: int               # px, default 15
     lk_levels: int               # default 3

@@ -92,7 +92,7 @@ void FrameTracker::set_points(size_t i, const Points& points) {
   sweep_->restart(i, points);
 }
 
-const Points& FrameTracker::points(size_t i) const {
+Points FrameTracker::points(size_t i) const {
   if (i >= count_) throw OutOfRange("frame tracker: no contour " + std::to_string(i) + " (has " + std::to_string(count_) + ")");
   return sweep_->points(i);
 }

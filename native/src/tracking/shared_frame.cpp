@@ -1,6 +1,7 @@
 #include "cmocap/tracking/shared_frame.hpp"
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include "cmocap/tracking/corners.hpp"
@@ -13,16 +14,26 @@ namespace {
 constexpr int kCornerTile = 64;
 }  // namespace
 
-void SharedFrame::load(FrameProvider& frames, int index) {
+void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& scale) {
   check_frame_index(index, frames.frame_count());
   const std::lock_guard<std::mutex> lock(mutex_);
-  // Read-only views of the provider's images: no copies (the reference counts keep them alive).
-  bgr_ = frames.frame(index);
-  grey_ = frames.grey(index);
-  index_ = index;
+  // The maps hold the grey frame: released first, so that a scaled frame's buffers can be reused.
   edges_.clear();
   corners_.clear();
   flows_.clear();
+  bgr_.release();
+  grey_.release();
+  if (scale.identity()) {
+    // Read-only views of the provider's images: no copies (the reference counts keep them alive).
+    bgr_ = frames.frame(index);
+    grey_ = frames.grey(index);
+  } else {
+    cv::resize(frames.frame(index), scaled_bgr_, scale.size, 0.0, 0.0, cv::INTER_AREA);
+    cv::cvtColor(scaled_bgr_, scaled_grey_, cv::COLOR_BGR2GRAY);
+    bgr_ = scaled_bgr_;
+    grey_ = scaled_grey_;
+  }
+  index_ = index;
 }
 
 const std::vector<cv::Mat>& SharedFrame::pyramid(int window, int levels) {
@@ -84,7 +95,7 @@ SharedFrame& SharedFrames::get(int index, int keep) {
   for (SharedFrame& s : slots_)
     if (s.index() == index) return s;
   SharedFrame& slot = slots_[0].index() == keep && keep >= 0 ? slots_[1] : slots_[0];
-  slot.load(frames_, index);
+  slot.load(frames_, index, scale_);
   return slot;
 }
 

@@ -29,7 +29,7 @@ void parallel(size_t count, const Work& work) {
 }  // namespace
 
 Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
-    : dir_(direction >= 0 ? 1 : -1), legs_(std::move(legs)), shared_(frames) {
+    : dir_(direction >= 0 ? 1 : -1), clip_size_(frames.frame_size()), legs_(std::move(legs)) {
   if (legs_.empty()) throw InvalidArgument("sweep: no contours to track");
   frame_ = legs_.front().first;
   end_ = legs_.front().last;
@@ -39,10 +39,12 @@ Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
     frame_ = dir_ > 0 ? std::min(frame_, leg.first) : std::max(frame_, leg.first);
     end_ = dir_ > 0 ? std::max(end_, leg.last) : std::min(end_, leg.last);
     runs_.emplace_back(leg.closed, leg.settings);
+    scale_.push_back(working_scale(clip_size_, leg.settings.working_size));
+    shared_.try_emplace(scale_.back(), frames, scale_.back());
   }
-  SharedFrame& here = shared_.get(frame_);
   for (size_t i = 0; i < legs_.size(); ++i)
-    if (legs_[i].first == frame_) restart_run(runs_[i], here, legs_[i].anchors.at(frame_));
+    if (legs_[i].first == frame_)
+      restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(legs_[i].anchors.at(frame_)));
 }
 
 bool Sweep::covers(const Leg& leg, int frame) const {
@@ -51,28 +53,28 @@ bool Sweep::covers(const Leg& leg, int frame) const {
 
 bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
 
+Points Sweep::points(size_t i) const { return scale_.at(i).to_clip(runs_.at(i).current); }
+
 void Sweep::restart(size_t i, const Points& points) {
   if (!in_frame(i)) throw InvalidArgument("sweep: contour " + std::to_string(i) + " is not tracked in this frame");
   validate_contour(points, runs_[i].closed, "contour");
   if (points.size() != runs_[i].current.size() && !runs_[i].current.empty())
     throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
                           std::to_string(runs_[i].current.size()));
-  restart_run(runs_[i], shared_.get(frame_), points);
+  restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(points));
 }
 
-std::vector<std::optional<TrackedFrame>> Sweep::advance() {
-  std::vector<std::optional<TrackedFrame>> out(legs_.size());
-  if (done()) return out;
-  const int from = frame_, to = frame_ + dir_;
-  SharedFrame& a = shared_.get(from);
-  SharedFrame& b = shared_.get(to, from);
-  std::vector<size_t> anchored, stepped;
-  for (size_t i = 0; i < legs_.size(); ++i)
-    if (covers(legs_[i], to)) (legs_[i].anchors.count(to) ? anchored : stepped).push_back(i);
+TrackedFrame Sweep::in_clip(size_t i, TrackedFrame working) const {
+  if (scale_[i].identity()) return working;
+  working.points = scale_[i].to_clip(working.points);
+  working.outside = outside_image(working.points, clip_size_);
+  return working;
+}
 
-  // Frame-level work first, once for all contours: the pyramids, then every contour's corners (in parallel)
-  // and their LK in one batch per LK setting (each corner once, OpenCV parallel over corners).
-  std::vector<std::vector<cv::Point2f>> corners(legs_.size());
+void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
+                           std::vector<std::vector<cv::Point2f>>& corners) {
+  // Once for all these contours: the pyramids, then every contour's corners (in parallel) and their LK in
+  // one batch per LK setting (each corner once, OpenCV parallel over corners).
   std::vector<size_t> predicting;
   for (size_t i : stepped)
     if (legs_[i].settings.predict_motion) {
@@ -97,18 +99,40 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
     all.erase(std::unique(all.begin(), all.end()), all.end());
     track_corners(a, b, all, legs_[batch.first].settings);
   }
+}
 
-  // Then the contours' own steps, in parallel.
-  std::vector<size_t> active = anchored;
-  active.insert(active.end(), stepped.begin(), stepped.end());
+std::vector<std::optional<TrackedFrame>> Sweep::advance() {
+  std::vector<std::optional<TrackedFrame>> out(legs_.size());
+  if (done()) return out;
+  const int from = frame_, to = frame_ + dir_;
+  std::vector<size_t> active;
+  std::map<WorkingScale, std::vector<size_t>> stepped;  // legs tracked (not anchored) into `to`, by scale
+  for (size_t i = 0; i < legs_.size(); ++i)
+    if (covers(legs_[i], to)) {
+      active.push_back(i);
+      std::vector<size_t>& group = stepped[scale_[i]];
+      if (!legs_[i].anchors.count(to)) group.push_back(i);
+    }
+
+  // Each scale's two frames and its frame-level work, then the contours' own steps, in parallel.
+  std::map<WorkingScale, std::pair<SharedFrame*, SharedFrame*>> frames;
+  std::vector<std::vector<cv::Point2f>> corners(legs_.size());
+  for (const auto& [scale, legs] : stepped) {
+    SharedFrames& shared = shared_.at(scale);
+    SharedFrame& a = shared.get(from);
+    SharedFrame& b = shared.get(to, from);
+    frames[scale] = {&a, &b};
+    prepare_motion(a, b, legs, corners);
+  }
   parallel(active.size(), [&](size_t k) {
     const size_t i = active[k];
+    const auto [a, b] = frames.at(scale_[i]);
     const auto anchor = legs_[i].anchors.find(to);
     if (anchor != legs_[i].anchors.end()) {
-      restart_run(runs_[i], b, anchor->second);
-      out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, b.grey().size())};
+      restart_run(runs_[i], *b, scale_[i].to_working(anchor->second));
+      out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, clip_size_)};
     } else {
-      out[i] = step_run(runs_[i], a, b, legs_[i].settings.predict_motion ? &corners[i] : nullptr);
+      out[i] = in_clip(i, step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners[i] : nullptr));
     }
   });
   frame_ = to;

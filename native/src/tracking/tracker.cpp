@@ -29,13 +29,17 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
       throw InvalidArgument("previous contour has " + std::to_string(before.size()) + " points, the contour " +
                             std::to_string(at_from.size()));
   }
-  SharedFrames shared(frames);
+  const WorkingScale scale = working_scale(frames.frame_size(), settings.working_size);
+  SharedFrames shared(frames, scale);
   SharedFrame& a = shared.get(from);
   SharedFrame& b = shared.get(to, from);
   ContourRun run(closed, settings);
-  restart_run(run, a, at_from);
-  run.before = before;
-  return step_run(run, a, b);
+  restart_run(run, a, scale.to_working(at_from));
+  run.before = scale.to_working(before);
+  TrackedFrame out = step_run(run, a, b);
+  out.points = scale.to_clip(out.points);
+  out.outside = outside_image(out.points, frames.frame_size());
+  return out;
 }
 
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,

@@ -41,7 +41,7 @@ class FrameTracker {
   std::vector<TrackedFrame> advance();
   // Replaces contour i at the current frame (a user's correction, or a key): tracking goes on from it.
   void set_points(size_t i, const Points& points);
-  const Points& points(size_t i) const;
+  Points points(size_t i) const;
 
  private:
   int start_, end_;

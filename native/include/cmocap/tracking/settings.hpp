@@ -43,6 +43,11 @@ struct SnakeSettings {
 
 // What is done per frame: motion prediction, appearance refinement (closed contours), then the snake.
 struct TrackSettings {
+  // The longer side of the image the contour is tracked on, px: larger frames are scaled down to it (by area
+  // averaging), smaller ones are used as they are; 0 always uses the clip's own pixels. Every px setting
+  // below is in pixels of that image, so they mean the same share of the subject at any resolution (the
+  // defaults were tuned at 854x480); it also bounds the per-pixel work. Results come in clip pixels.
+  int working_size = 960;
   // Predict motion from pyramidal Lucas-Kanade on corners inside a closed contour (near an open one),
   // forward-backward checked, fitted with a RANSAC homography (similarity when few corners) plus a local
   // per-part residual.

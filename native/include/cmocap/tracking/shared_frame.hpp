@@ -16,6 +16,7 @@
 
 #include "cmocap/images/frames.hpp"
 #include "cmocap/tracking/tiled_map.hpp"
+#include "cmocap/tracking/working_scale.hpp"
 
 namespace cmocap {
 
@@ -49,9 +50,10 @@ struct LkParameters {
 
 class SharedFrame {
  public:
-  // Makes this the data of frame `index` (throws OutOfRange outside the clip). Pyramids built for the
-  // previous frame keep their buffers.
-  void load(FrameProvider& frames, int index);
+  // Makes this the data of frame `index` (throws OutOfRange outside the clip), at the working scale
+  // (scaled down by area averaging unless it is the identity). Pyramids built for the previous frame keep
+  // their buffers.
+  void load(FrameProvider& frames, int index, const WorkingScale& scale = {});
   int index() const { return index_; }
   const cv::Mat& bgr() const { return bgr_; }
   const cv::Mat& grey() const { return grey_; }
@@ -73,6 +75,7 @@ class SharedFrame {
   };
   int index_ = -1;
   cv::Mat bgr_, grey_;
+  cv::Mat scaled_bgr_, scaled_grey_;  // own buffers of the scaled-down frame, reused
   std::mutex mutex_;
   std::map<std::pair<int, int>, Pyramid> pyramids_;
   std::map<std::pair<double, double>, std::unique_ptr<TiledMap>> edges_;
@@ -84,12 +87,15 @@ class SharedFrame {
 // the other frame of the step.
 class SharedFrames {
  public:
-  explicit SharedFrames(FrameProvider& frames) : frames_(frames) {}
+  SharedFrames(FrameProvider& frames, const WorkingScale& scale) : frames_(frames), scale_(scale) {}
+  explicit SharedFrames(FrameProvider& frames) : SharedFrames(frames, WorkingScale{frames.frame_size()}) {}
   // The shared data of frame `index`, loaded if needed without evicting frame `keep`.
   SharedFrame& get(int index, int keep = -1);
+  const WorkingScale& scale() const { return scale_; }
 
  private:
   FrameProvider& frames_;
+  WorkingScale scale_;
   SharedFrame slots_[2];
 };
 

@@ -2,7 +2,9 @@
 // A sweep through a clip in one direction that tracks several contours ("legs") together, one frame at a
 // time: each frame's shared work (grey frame, pyramids, edge and corner maps) is done once for all of them,
 // then the contours' steps run in parallel (cv::parallel_for_, as many threads as cv::getNumThreads()).
-// Each contour's result is exactly what it would be tracked alone.
+// Each contour's result is exactly what it would be tracked alone. Contours are tracked on frames at their
+// working scale (settings.working_size): the frame work is shared by the contours of one scale, and their
+// points are converted to and from the clip's pixels here.
 
 #include <map>
 #include <optional>
@@ -34,16 +36,23 @@ class Sweep {
   std::vector<std::optional<TrackedFrame>> advance();
   // Restarts leg `i` (which must be in the current frame) from `points` at the current frame.
   void restart(size_t i, const Points& points);
-  const Points& points(size_t i) const { return runs_[i].current; }
+  Points points(size_t i) const;  // leg i's contour where it is, clip pixels
   bool in_frame(size_t i) const;  // leg i is at the current frame
 
  private:
   bool covers(const Leg& leg, int frame) const;  // first <= frame <= last in the direction
+  SharedFrames& frames_of(size_t i) { return shared_.at(scale_[i]); }
+  // The frame-level work of one scale's stepping legs from frame a to b: pyramids, corners, LK batches.
+  void prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
+                      std::vector<std::vector<cv::Point2f>>& corners);
+  TrackedFrame in_clip(size_t i, TrackedFrame working) const;  // a result converted to clip pixels
 
   int dir_, frame_, end_;
+  cv::Size clip_size_;
   std::vector<Leg> legs_;
   std::vector<ContourRun> runs_;
-  SharedFrames shared_;
+  std::vector<WorkingScale> scale_;  // per leg
+  std::map<WorkingScale, SharedFrames> shared_;
 };
 
 }  // namespace cmocap
