@@ -100,6 +100,12 @@ TEST(TrackingShared, TiledEdgeMapEqualsTheWholeFrameComputation) {
   const double expect = 0.5 * (0.75 * strength.at<float>(40, 31) + 0.25 * strength.at<float>(40, 32)) +
                         0.5 * (0.75 * strength.at<float>(41, 31) + 0.25 * strength.at<float>(41, 32));
   EXPECT_NEAR(map.bilinear(x, y, 0), expect, 1e-5);
+  // All channels at once equal each channel alone: at the seam, inside a tile, and clamped past the border.
+  for (const auto& [px, py] : {std::pair{x, y}, std::pair{10.3, 12.9}, std::pair{-3.0, grey.rows + 2.5}}) {
+    float all[3];
+    map.bilinear(px, py, all);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(all[c], map.bilinear(px, py, c)) << px << "," << py << " channel " << c;
+  }
 }
 
 TEST(TrackingShared, CornerSelectionEqualsGoodFeaturesToTrackAndTilesAreOnlyComputedWhereAsked) {

@@ -133,7 +133,7 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 namespace {
 
 // One search of +-range_px along the normals of `predicted` with the colour model `model`.
-BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
+BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
                            const TrackSettings& s, double range_px) {
   BoundarySearch out;
   out.points = predicted;
@@ -165,7 +165,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
     }
   }
   const cv::Mat image = bgr(box);
-  cv::Mat q = sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip);
+  cv::Mat q = sample_outside_log_ratio(colours, image, map_x, map_y);
   // Samples off the frame carry no evidence (clamping would make the frame's edge look like the object's).
   cv::Mat off_frame(n, k_count, CV_8U, cv::Scalar(0));
   for (int i = 0; i < n; ++i)
@@ -242,12 +242,13 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
   const ColourModel model =
       blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band), s.background_update);
-  const BoundarySearch first = search_once(bgr, prior, model, s, s.search_range);
+  const LogRatioTable colours(model, kLogRatioClip);
+  const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
   BoundarySearch out = first;
   for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, model, s, s.search_refine_range);
+    out = search_once(bgr, out.points, colours, s, s.search_refine_range);
   return out;
 }
 

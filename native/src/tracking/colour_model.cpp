@@ -125,16 +125,20 @@ inline size_t cell(const cv::Vec3b& c) {
 
 }  // namespace
 
-cv::Mat sample_outside_log_ratio(const ColourModel& model, const cv::Mat& bgr, const cv::Mat& map_x,
-                                 const cv::Mat& map_y, float clip) {
+LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
+  if (model.empty()) return;
+  table_ = ratio_table(model);
+  for (auto& v : table_) v = std::clamp(v, -clip, clip);
+}
+
+float LogRatioTable::at(const cv::Vec3b& bgr) const { return table_[cell(bgr)]; }
+
+cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x,
+                                 const cv::Mat& map_y) {
   cv::Mat out(map_x.size(), CV_32F, cv::Scalar(0.0f));
-  if (model.empty() || bgr.empty()) return out;
-  std::vector<float> table = ratio_table(model);
-  for (auto& v : table) v = std::clamp(v, -clip, clip);
+  if (table.empty() || bgr.empty()) return out;
   const int w = bgr.cols, h = bgr.rows;
-  auto at = [&](int x, int y) {
-    return table[cell(bgr.at<cv::Vec3b>(std::clamp(y, 0, h - 1), std::clamp(x, 0, w - 1)))];
-  };
+  auto at = [&](int x, int y) { return table.at(bgr.at<cv::Vec3b>(std::clamp(y, 0, h - 1), std::clamp(x, 0, w - 1))); };
   for (int r = 0; r < out.rows; ++r)
     for (int c = 0; c < out.cols; ++c) {
       const float x = std::clamp(map_x.at<float>(r, c), 0.0f, static_cast<float>(w - 1));

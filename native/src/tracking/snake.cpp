@@ -65,6 +65,7 @@ Points relax_snake(const Points& points, bool closed, const TiledMap& edges, con
   validate_contour(points, closed, "snake");
   const int n = static_cast<int>(points.size());
   if (!system.fits(n, closed)) throw InvalidArgument("snake: the system was made for another contour");
+  if (edges.channels() != 3) throw InvalidArgument("snake: the edge map must have 3 channels (compute_edge_tile's)");
   const double step = std::max(s.step, 1e-6);
   const bool fixed = !closed && s.fixed_ends;
 
@@ -94,7 +95,9 @@ Points relax_snake(const Points& points, bool closed, const TiledMap& edges, con
       return {e.x, e.y};
     }
     if (!(p.x >= 0.0 && p.y >= 0.0 && p.x <= size.width - 1 && p.y <= size.height - 1)) return {0.0, 0.0};
-    return {edges.bilinear(p.x, p.y, 1), edges.bilinear(p.x, p.y, 2)};
+    float v[3];  // strength and its gradient (compute_edge_tile's channels)
+    edges.bilinear(p.x, p.y, v);
+    return {v[1], v[2]};
   };
 
   Points current = points;

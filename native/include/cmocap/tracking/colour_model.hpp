@@ -4,6 +4,7 @@
 // GrabCut's mixtures with a graph cut.
 
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "cmocap/contours/contour.hpp"
 
@@ -30,11 +31,22 @@ cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band
 // so that background appearing later (the object moved on) is known. weight in [0, 1].
 ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight);
 
-// outside_log_ratio (below), clipped to +-clip, interpolated bilinearly at the positions (map_x, map_y)
-// (CV_32F, any shape, pixel coordinates of `bgr`, clamped to the image): the same as sampling the whole map,
-// at the cost of the samples only.
-cv::Mat sample_outside_log_ratio(const ColourModel& model, const cv::Mat& bgr, const cv::Mat& map_x, const cv::Mat& map_y,
-                                 float clip);
+// The model's log ratio per colour cell (outside_log_ratio's values), clipped to +-clip: made once, sampled
+// by many searches.
+class LogRatioTable {
+ public:
+  LogRatioTable(const ColourModel& model, float clip);
+  bool empty() const { return table_.empty(); }
+  float at(const cv::Vec3b& bgr) const;
+
+ private:
+  std::vector<float> table_;
+};
+
+// The table's log ratio interpolated bilinearly at the positions (map_x, map_y) (CV_32F, any shape, pixel
+// coordinates of `bgr`, clamped to the image): the same as sampling outside_log_ratio's whole map (clipped),
+// at the cost of the samples only. Zero everywhere for an empty model.
+cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x, const cv::Mat& map_y);
 
 // log(P(colour | outside) / P(colour | inside)) for each pixel of the BGR image `bgr` (CV_32F, same size):
 // positive where a pixel looks like the surroundings, negative where it looks like the object.

@@ -27,6 +27,8 @@ class TiledMap {
   float at(int x, int y, int c) const;
   // Bilinear interpolation of channel `c` at image point (x, y) (pixel centres at integers), clamped to the frame.
   float bilinear(double x, double y, int c) const;
+  // The same for every channel at once, into out[0 .. channels) (one tile lookup per pixel, not per channel).
+  void bilinear(double x, double y, float* out) const;
   // Copies channel `c` of the pixels `box` (inside the frame) into `out` (CV_32F, resized as needed).
   void copy(cv::Rect box, int c, cv::Mat& out) const;
   // Calls visit(values, part) for each tile meeting `box` (inside the frame): `part` the image pixels of the
@@ -42,6 +44,7 @@ class TiledMap {
 
  private:
   const cv::Mat& tile(int tx, int ty) const;
+  const float* pixel(int x, int y) const;  // the channels of pixel (x, y), inside the frame
 
   cv::Mat grey_;
   int channels_, margin_, tile_, tiles_x_, tiles_y_;
