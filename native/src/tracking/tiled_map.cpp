@@ -15,10 +15,14 @@ TiledMap::TiledMap(cv::Mat grey, int channels, int margin, Compute compute, int 
       tiles_y_((grey_.rows + tile_ - 1) / tile_),
       compute_(std::move(compute)),
       tiles_(static_cast<size_t>(tiles_x_) * static_cast<size_t>(tiles_y_)),
-      once_(new std::once_flag[tiles_.size()]) {}
+      once_(new std::once_flag[tiles_.size()]),
+      ready_(new std::atomic<bool>[tiles_.size()]) {
+  for (size_t k = 0; k < tiles_.size(); ++k) ready_[k].store(false, std::memory_order_relaxed);
+}
 
 const cv::Mat& TiledMap::tile(int tx, int ty) const {
   const size_t k = static_cast<size_t>(ty) * static_cast<size_t>(tiles_x_) + static_cast<size_t>(tx);
+  if (ready_[k].load(std::memory_order_acquire)) return tiles_[k];
   std::call_once(once_[k], [&] {
     const cv::Rect frame(0, 0, grey_.cols, grey_.rows);
     const cv::Rect inner = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & frame;
@@ -31,6 +35,7 @@ const cv::Mat& TiledMap::tile(int tx, int ty) const {
     compute_(cut, inner - padded.tl(), out);
     CV_Assert(out.size() == inner.size() && out.type() == CV_32FC(channels_));
     tiles_[k] = out;
+    ready_[k].store(true, std::memory_order_release);
   });
   return tiles_[k];
 }

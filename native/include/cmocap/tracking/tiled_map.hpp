@@ -4,6 +4,7 @@
 // that touch the same tiles share them. Values equal those of the map computed on the whole frame.
 // Thread-safe: several contours may read and fill one map at once.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -51,6 +52,8 @@ class TiledMap {
   Compute compute_;
   mutable std::vector<cv::Mat> tiles_;
   mutable std::unique_ptr<std::once_flag[]> once_;
+  // Set once a tile is computed: the fast path of every read (std::call_once costs more than a sample).
+  mutable std::unique_ptr<std::atomic<bool>[]> ready_;
 };
 
 }  // namespace cmocap
