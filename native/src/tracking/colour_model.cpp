@@ -15,7 +15,7 @@ namespace {
 constexpr int kBins = 16;                 // per channel: 4096 cells, enough samples per cell for a contour
 constexpr float kFloor = 1e-4f;           // probability floor: an unseen colour is not infinitely unlikely
 constexpr int kMinPixels = 32;
-constexpr double kMaxModelPixels = 40000.0;  // pixels of a box learned at full resolution
+constexpr double kMaxModelPixels = 10000.0;  // pixels of a box learned at full resolution
 
 
 cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
