@@ -40,24 +40,32 @@ struct Chain {
 
   std::vector<long> solve(int first_fixed, double& total) const {
     const size_t n = predicted.size();
+    const size_t w = static_cast<size_t>(width);
     const long m = static_cast<long>(boundary.size());
-    std::vector<double> cost(static_cast<size_t>(width), kInf), next(static_cast<size_t>(width));
-    std::vector<int> from(n * static_cast<size_t>(width), 0);
+    // Each point's candidate samples, looked up once (the inner loop below runs width^2 times per point).
+    std::vector<glm::dvec2> candidate(n * w);
+    for (size_t i = 0; i < n; ++i)
+      for (size_t a = 0; a < w; ++a) candidate[i * w + a] = at(base[i] + static_cast<long>(a));
+    std::vector<double> cost(w, kInf), next(w);
+    std::vector<int> from(n * w, 0);
     for (int a = 0; a < width; ++a)
       if (first_fixed < 0 || a == first_fixed) cost[a] = unary(0, base[0] + a);
     for (size_t i = 1; i < n; ++i) {
       const double expected = (1.0 - evenness) * glm::distance(predicted[i], predicted[i - 1]) + evenness * even_gap;
+      const glm::dvec2* here = &candidate[i * w];
+      const glm::dvec2* before = &candidate[(i - 1) * w];
+      const long step = base[i] - base[i - 1];  // j - j_prev = step + a - p must be at least 1
       for (int a = 0; a < width; ++a) {
-        const long j = base[i] + a;
         double best = kInf;
         int arg = 0;
         for (int p = 0; p < width; ++p) {
-          if (cost[p] == kInf) continue;
-          const double c = cost[p] + pair(base[i - 1] + p, j, expected);
+          if (cost[p] == kInf || step + a - p < 1) continue;
+          const double dev = glm::distance(before[p], here[a]) - expected;
+          const double c = cost[p] + lambda * dev * dev;
           if (c < best) best = c, arg = p;
         }
-        next[a] = best + unary(i, j);
-        from[i * static_cast<size_t>(width) + static_cast<size_t>(a)] = arg;
+        next[a] = best + glm::dot(predicted[i] - here[a], predicted[i] - here[a]);
+        from[i * w + static_cast<size_t>(a)] = arg;
       }
       std::swap(cost, next);
     }
@@ -70,7 +78,7 @@ struct Chain {
     std::vector<long> j(n);
     for (size_t i = n; i-- > 0;) {
       j[i] = base[i] + a;
-      if (i > 0) a = from[i * static_cast<size_t>(width) + static_cast<size_t>(a)];
+      if (i > 0) a = from[i * w + static_cast<size_t>(a)];
     }
     return j;
   }
