@@ -151,7 +151,7 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "and every px setting is in its pixels (0: the clip's own pixels). Default 960.")
       .def_readwrite("predict_motion", &TrackSettings::predict_motion,
                      "Predict motion from Lucas-Kanade corners inside (closed) or near (open) the contour. Default True.")
-      .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 15.")
+      .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 11.")
       .def_readwrite("lk_levels", &TrackSettings::lk_levels, "LK pyramid levels. Default 3.")
       .def_readwrite("lk_iterations", &TrackSettings::lk_iterations, "LK iterations per pyramid level at most. Default 10.")
       .def_readwrite("lk_epsilon", &TrackSettings::lk_epsilon,

@@ -329,7 +329,7 @@ class TrackSettings:
     """Per-contour tracking settings (see docs/api.md, Tracking)."""
     working_size: int            # px (longer side tracked on; px settings are its pixels; 0: clip's), default 960
     predict_motion: bool         # default True
-    lk_window: int               # px, default 15
+    lk_window: int               # px, default 11
     lk_levels: int               # default 3
     lk_iterations: int           # per pyramid level at most, default 10
     lk_epsilon: float            # px, default 0.01

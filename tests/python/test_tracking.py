@@ -81,7 +81,7 @@ def test_gravity_pulls_a_free_open_contour_on_a_flat_image():
 
 def test_settings_have_documented_defaults_and_are_used():
     s = cmocap.TrackSettings()
-    assert s.segment and s.predict_motion and s.lk_window == 15
+    assert s.segment and s.predict_motion and s.lk_window == 11
     assert "px" in cmocap.TrackSettings.segment_band.__doc__
     snake = s.snake_settings
     snake.iterations = 3

@@ -51,10 +51,11 @@ struct TrackSettings {
   // Predict motion from pyramidal Lucas-Kanade on corners inside a closed contour (near an open one),
   // forward-backward checked, fitted with a RANSAC homography (similarity when few corners) plus a local
   // per-part residual.
-  // The LK settings are cheap ones (a 15 px window, 10 iterations, 200 corners: half the cost of 21 / 30 / 400
-  // at 1080p): the boundary search then restores precision; measured as accurate on DAVIS (docs/benchmarks.md).
+  // The LK settings are cheap ones (an 11 px window, 10 iterations, 200 corners: a quarter of the cost of
+  // 21 / 30 / 400): the boundary search then restores precision; measured as accurate on DAVIS forwards,
+  // backwards and subsampled (docs/benchmarks.md).
   bool predict_motion = true;
-  int lk_window = 15;            // LK window side, px
+  int lk_window = 11;            // LK window side, px
   int lk_levels = 3;             // LK pyramid levels above the frame, count
   int lk_iterations = 10;        // LK iterations per pyramid level at most, count
   double lk_epsilon = 0.01;      // LK stops on a level once an update moves the corner less than this, px
