@@ -31,10 +31,37 @@ struct Chain {
     const glm::dvec2 d = predicted[i] - at(j);
     return glm::dot(d, d);
   }
+  // Chords between boundary samples j - delta and j, for the deltas that neighbouring candidates can have:
+  // the chain evaluates width^2 pairs per point, but along the cyclic boundary they are only m * (deltas)
+  // distinct chords, each computed once here.
+  long delta_min = 1, delta_max = 0;
+  std::vector<double> chords;  // [(j mod m) * (delta_max - delta_min + 1) + delta - delta_min]
+
+  void measure_chords() {
+    const long n = static_cast<long>(base.size()), m = static_cast<long>(boundary.size());
+    long lo = base[0] + m - base[static_cast<size_t>(n - 1)], hi = lo;  // the closing pair's step
+    for (long i = 1; i < n; ++i) {
+      const long step = base[static_cast<size_t>(i)] - base[static_cast<size_t>(i - 1)];
+      lo = std::min(lo, step), hi = std::max(hi, step);
+    }
+    delta_min = std::max(1L, lo - (width - 1));
+    delta_max = hi + (width - 1);
+    const long span = delta_max - delta_min + 1;
+    chords.assign(static_cast<size_t>(m * std::max(0L, span)), 0.0);
+    for (long j = 0; j < m; ++j)
+      for (long d = delta_min; d <= delta_max; ++d)
+        chords[static_cast<size_t>(j * span + d - delta_min)] =
+            glm::distance(boundary[static_cast<size_t>(((j - d) % m + m) % m)], boundary[static_cast<size_t>(j)]);
+  }
+
   // Neighbours keep their predicted distance (chord, not arc: skipping a spurious detour of the boundary is free).
   double pair(long j_prev, long j, double expected) const {
-    if (j - j_prev < 1) return kInf;
-    const double dev = glm::distance(at(j_prev), at(j)) - expected;
+    const long delta = j - j_prev;
+    if (delta < 1) return kInf;
+    const long m = static_cast<long>(boundary.size());
+    const double chord = delta > delta_max ? glm::distance(at(j_prev), at(j))
+                                           : chords[static_cast<size_t>((((j % m) + m) % m) * (delta_max - delta_min + 1) + delta - delta_min)];
+    const double dev = chord - expected;
     return lambda * dev * dev;
   }
 
@@ -46,24 +73,29 @@ struct Chain {
     std::vector<glm::dvec2> candidate(n * w);
     for (size_t i = 0; i < n; ++i)
       for (size_t a = 0; a < w; ++a) candidate[i * w + a] = at(base[i] + static_cast<long>(a));
-    std::vector<double> cost(w, kInf), next(w);
+    std::vector<double> cost(w, kInf), next(w), total_cost(w);
     std::vector<int> from(n * w, 0);
     for (int a = 0; a < width; ++a)
       if (first_fixed < 0 || a == first_fixed) cost[a] = unary(0, base[0] + a);
     for (size_t i = 1; i < n; ++i) {
       const double expected = (1.0 - evenness) * glm::distance(predicted[i], predicted[i - 1]) + evenness * even_gap;
       const glm::dvec2* here = &candidate[i * w];
-      const glm::dvec2* before = &candidate[(i - 1) * w];
       const long step = base[i] - base[i - 1];  // j - j_prev = step + a - p must be at least 1
+      const long span = delta_max - delta_min + 1;
       for (int a = 0; a < width; ++a) {
         double best = kInf;
         int arg = 0;
-        for (int p = 0; p < width; ++p) {
-          if (cost[p] == kInf || step + a - p < 1) continue;
-          const double dev = glm::distance(before[p], here[a]) - expected;
-          const double c = cost[p] + lambda * dev * dev;
-          if (c < best) best = c, arg = p;
+        const double* chord = &chords[static_cast<size_t>((((base[i] + a) % m + m) % m) * span + step + a - delta_min)];
+        // Only p with delta = step + a - p >= 1; unreachable candidates cost infinity and never win. The sums
+        // first (they vectorise), then the minimum.
+        const int p_end = static_cast<int>(std::min<long>(width, step + a));
+        for (int p = 0; p < p_end; ++p) {
+          const double dev = chord[-p] - expected;
+          total_cost[p] = cost[p] + lambda * dev * dev;
         }
+        // The first minimum, as a running "c < best" would keep.
+        for (int p = 0; p < p_end; ++p)
+          if (total_cost[p] < best) best = total_cost[p], arg = p;
         next[a] = best + glm::dot(predicted[i] - here[a], predicted[i] - here[a]);
         from[i * w + static_cast<size_t>(a)] = arg;
       }
@@ -102,18 +134,23 @@ Points assign_in_order(const Points& predicted, const Points& boundary, double s
 
   // The rotation of that reference spacing that fits best centres each point's search window.
   Chain chain{predicted, b, std::vector<long>(static_cast<size_t>(n)), 0, spacing_weight, std::clamp(even_spacing, 0.0, 1.0),
-              arc_length(b, true) / n};
+              arc_length(b, true) / n, 1, 0, {}};
   long shift = 0;
   double best = kInf;
   for (long k = 0; k < m; ++k) {
     double cost = 0.0;
-    for (int i = 0; i < n && cost < best; ++i) cost += chain.unary(static_cast<size_t>(i), k + ref[i]);
+    for (int i = 0; i < n && cost < best; ++i) {
+      const long j = k + ref[i];  // in [0, 2m): one subtraction, not a modulo, wraps it
+      const glm::dvec2 d = predicted[static_cast<size_t>(i)] - b[static_cast<size_t>(j >= m ? j - m : j)];
+      cost += glm::dot(d, d);
+    }
     if (cost < best) best = cost, shift = k;
   }
   const int w = std::clamp(m / 8, 4, std::max(4, max_window));
   chain.width = 2 * w + 1;
   for (int i = 0; i < n; ++i) chain.base[i] = shift + ref[i] - w;
 
+  chain.measure_chords();
   // Open chain first; then again with its first point fixed so that the closing pair is scored as well.
   double total = 0.0;
   std::vector<long> j = chain.solve(-1, total);
