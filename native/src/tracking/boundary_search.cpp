@@ -33,18 +33,19 @@ std::vector<int> closed_chain_labels(const cv::Mat& unary, double smoothness) {
   for (int a = 0; a < k_count; ++a)
     for (int b = 0; b < k_count; ++b) pair[static_cast<size_t>(a * k_count + b)] = smoothness * (a - b) * (a - b);
   std::vector<int> back(static_cast<size_t>(n * k_count));
-  std::vector<double> cost(static_cast<size_t>(k_count)), next(static_cast<size_t>(k_count));
+  std::vector<double> cost(static_cast<size_t>(k_count)), next(static_cast<size_t>(k_count)), sum(static_cast<size_t>(k_count));
   auto solve = [&](int first) {
     for (int a = 0; a < k_count; ++a) cost[a] = first < 0 || a == first ? unary.at<double>(0, a) : kInf;
     for (int i = 1; i < n; ++i) {
       const double* u = unary.ptr<double>(i);
       for (int b = 0; b < k_count; ++b) {
+        // The sums first (they vectorise; pair is symmetric), then the first minimum.
+        const double* to_b = &pair[static_cast<size_t>(b * k_count)];
+        for (int a = 0; a < k_count; ++a) sum[a] = cost[a] + to_b[a];
         double best = kInf;
         int arg = 0;
-        for (int a = 0; a < k_count; ++a) {
-          const double c = cost[a] + pair[static_cast<size_t>(a * k_count + b)];
-          if (c < best) best = c, arg = a;
-        }
+        for (int a = 0; a < k_count; ++a)
+          if (sum[a] < best) best = sum[a], arg = a;
         next[b] = best + u[b];
         back[static_cast<size_t>(i * k_count + b)] = arg;
       }
