@@ -91,6 +91,20 @@ def test_settings_have_documented_defaults_and_are_used():
         snake.gravity = (1.0,)
 
 
+def test_large_frames_are_tracked_at_the_working_size_and_answered_in_clip_pixels():
+    # The square scene upscaled 4x (640x480): at working_size 160 the tracker sees the original scene.
+    import cv2
+    frames = [cv2.resize(f, (640, 480), interpolation=cv2.INTER_NEAREST) for f in square_scene()]
+    clip = (square_points(0) + 0.5) * 4.0 - 0.5  # pixel centres kept aligned
+    s = subpixel_settings()
+    assert s.working_size == 960 and "px" in cmocap.TrackSettings.working_size.__doc__
+    s.working_size = 160
+    pts, _, outside = cmocap.track_contour(frames, 0, clip, 5, settings=s)
+    np.testing.assert_allclose(pts[0], clip)
+    np.testing.assert_allclose(pts[5], (square_points(5) + 0.5) * 4.0 - 0.5, atol=4 * 1.5)
+    assert not outside.any()
+
+
 def test_points_leaving_the_image_are_flagged_not_an_error():
     frames = [np.full((40, 50, 3), 90, np.uint8)] * 2
     tri = np.array([[-4.0, 5.0], [20.0, 5.0], [10.0, 45.0]])
