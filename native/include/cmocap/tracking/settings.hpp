@@ -49,8 +49,8 @@ struct TrackSettings {
   // defaults were tuned at 854x480); it also bounds the per-pixel work. Results come in clip pixels.
   int working_size = 960;
   // Predict motion from pyramidal Lucas-Kanade on corners inside a closed contour (near an open one),
-  // forward-backward checked, fitted with a RANSAC homography (similarity when few corners) plus a local
-  // per-part residual.
+  // forward-backward checked, fitted with a robust homography (RHO; similarity when few corners) plus a
+  // local per-part residual.
   // The LK settings are cheap ones (an 11 px window, 10 iterations, 200 corners: a quarter of the cost of
   // 21 / 30 / 400): the boundary search then restores precision; measured as accurate on DAVIS forwards,
   // backwards and subsampled (docs/benchmarks.md).
