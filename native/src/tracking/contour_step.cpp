@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "cmocap/contours/propagate.hpp"
+#include "cmocap/tracking/dense_motion.hpp"
 #include "cmocap/tracking/motion.hpp"
+#include "cmocap/tracking/region_growth.hpp"
 
 namespace cmocap {
 
@@ -27,6 +29,14 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.current = points;
   run.before.clear();
   run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
+  if (run.closed && run.settings.segment && !run.settings.graph_cut) {
+    // Parts the given contour left out, found by its own colours; then the colours of what it now encloses.
+    const Growth g = grow_region(frame.bgr(), points, run.model.colours, run.settings);
+    if (g.grown > 0.0) {
+      run.current = g.points;
+      run.model = learn_appearance(frame.bgr(), g.points, run.settings);
+    }
+  }
   const int n = static_cast<int>(points.size());
   if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
 }
@@ -45,6 +55,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       guess = est.points;
       motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);
     }
+    if (closed && s.dense_flow) guess = dense_flow_motion(from.grey(), to.grey(), from.bgr(), run.model.colours, at_from, guess, s);
   }
 
   // 2. Appearance refinement onto the object boundary (closed contours).

@@ -1,0 +1,29 @@
+#pragma once
+// Completing a closed contour that left out part of its object (a leg the tracking lost before a key, so
+// the key snapped onto the body): the region it encloses grows into neighbouring pixels whose colour is
+// much more the object's than the surroundings' (ColourModel), up to a reach beyond the outline, and the
+// points are put in order onto the grown region's outline.
+
+#include <opencv2/core/mat.hpp>
+
+#include "cmocap/contours/contour.hpp"
+#include "cmocap/tracking/colour_model.hpp"
+#include "cmocap/tracking/settings.hpp"
+
+namespace cmocap {
+
+struct Growth {
+  Points points;        // the contour on the grown outline (the input when nothing grew)
+  double grown = 0.0;   // area added, as a fraction of the enclosed area
+};
+
+// `points` (closed) in the 8-bit BGR frame `bgr`; `model` learned from them there. Pixels within
+// settings.grow_reach (fraction of the contour's bounding-box diagonal) of the region whose log ratio
+// (outside_log_ratio) is below -settings.grow_threshold, connected to the region, are added (after an
+// opening of 2 px that drops hairline and single-pixel look-alikes). When that adds less than
+// settings.grow_min_area of the area, the points are returned as they are; otherwise every point goes
+// onto the new outline in order (assign_in_order with settings.spacing_weight, even_spacing), except those
+// already within 1 px of it, which stay (sub-pixel accuracy where nothing changed).
+Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& settings);
+
+}  // namespace cmocap
