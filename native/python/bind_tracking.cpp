@@ -171,16 +171,8 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Default 1.0.")
       .def_readwrite("grow_min_area", &TrackSettings::grow_min_area,
                      "Growth smaller than this fraction of the enclosed area leaves the contour as it is. Default 0.01.")
-      .def_readwrite("local_colours", &TrackSettings::local_colours,
-                     "Boundary search: colour evidence from windows along the contour (each point's neighbourhood, "
-                     "smoothed towards the contour-wide model). Default True.")
-      .def_readwrite("local_colour_radius", &TrackSettings::local_colour_radius,
-                     "Radius of those windows as a fraction of the contour's bounding-box diagonal. Default 0.07.")
-      .def_readwrite("dense_flow", &TrackSettings::dense_flow,
-                     "Closed contours: move each point by the median dense optical flow (DIS) of the object pixels "
-                     "near it, after the corner-based prediction. Default True.")
-      .def_readwrite("dense_flow_radius", &TrackSettings::dense_flow_radius,
-                     "Radius around each point of the object pixels whose flow moves it, px. Default 5.")
+      .def_readwrite("grow_every_frame", &TrackSettings::grow_every_frame,
+                     "Grow the same way after every frame's boundary search (with the key's colours). Default True.")
       .def_readwrite("segment", &TrackSettings::segment,
                      "Closed contours: refine onto the object by GrabCut in a band. Default True.")
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")

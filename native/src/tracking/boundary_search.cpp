@@ -23,9 +23,6 @@ constexpr double kInset = 2.0, kKeyNear = 4.0, kFreshNear = 6.0;
 constexpr int kSupportSamples = 6;
 // Boundary samples (4 per point) each point may move along when a loop is rebuilt: 4 points' spacing.
 constexpr int kUntangleWindow = 16;
-// Weight of the contour-wide colour model in each local window's, in counted pixels (a window of a 30 px
-// disc counts ~1400 of each side).
-constexpr double kLocalPrior = 200.0;
 
 // Viterbi over the labels (offsets along the normal) of a closed chain: unary (n x K) plus smoothness * (la -
 // lb)^2 between neighbours. The chain is solved open first, then again with the first label fixed to the open
@@ -133,18 +130,11 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
   return learn_colour_model(bgr, points, kInset, kKeyNear, s.colour_band);
 }
 
-LocalColours learn_boundary_local_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const double radius = s.local_colour_radius * std::hypot(hi.x - lo.x, hi.y - lo.y);
-  return learn_local_colours(bgr, points, kInset, kKeyNear, s.colour_band, radius);
-}
-
 namespace {
 
 // One search of +-range_px along the normals of `predicted` with the colour model `model`.
 BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
-                           const LocalColours& local, const TrackSettings& s, double range_px) {
+                           const TrackSettings& s, double range_px) {
   BoundarySearch out;
   out.points = predicted;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
@@ -175,8 +165,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
     }
   }
   const cv::Mat image = bgr(box);
-  cv::Mat q = local.empty() ? sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip)
-                            : sample_local_log_ratio(local, model, kLocalPrior, image, map_x, map_y, kLogRatioClip);
+  cv::Mat q = sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip);
   // Samples off the frame carry no evidence (clamping would make the frame's edge look like the object's).
   cv::Mat off_frame(n, k_count, CV_8U, cv::Scalar(0));
   for (int i = 0; i < n; ++i)
@@ -246,26 +235,19 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
 }  // namespace
 
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
-                               const TrackSettings& s, const LocalColours* key_local) {
+                               const TrackSettings& s) {
   if (key_model.empty()) return {predicted, 0.0, false};
   // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
   // by a few px only, which changes a 6-25 px band's colours little.
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
   const ColourModel model =
       blend_outside(key_model, learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band), s.background_update);
-  LocalColours local;
-  if (key_local && !key_local->empty() && key_local->points == static_cast<int>(prior.size()))
-  {
-    local = *key_local;
-    for (auto& v : local.outside) std::fill(v.begin(), v.end(), 0.0f);
-    std::fill(local.outside_total.begin(), local.outside_total.end(), 0.0f);
-  }
-  const BoundarySearch first = search_once(bgr, prior, model, local, s, s.search_range);
+  const BoundarySearch first = search_once(bgr, prior, model, s, s.search_range);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
   BoundarySearch out = first;
   for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, model, local, s, s.search_refine_range);
+    out = search_once(bgr, out.points, model, s, s.search_refine_range);
   return out;
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "cmocap/contours/propagate.hpp"
-#include "cmocap/tracking/dense_motion.hpp"
 #include "cmocap/tracking/motion.hpp"
 #include "cmocap/tracking/region_growth.hpp"
 
@@ -55,7 +54,6 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       guess = est.points;
       motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);
     }
-    if (closed && s.dense_flow) guess = dense_flow_motion(from.grey(), to.grey(), from.bgr(), run.model.colours, at_from, guess, s);
   }
 
   // 2. Appearance refinement onto the object boundary (closed contours).
@@ -63,6 +61,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
+    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, run.model.colours, s).points;
   }
 
   // 3. The snake, on the frame's shared edge map.

@@ -7,7 +7,6 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "cmocap/tracking/assign.hpp"
 #include "cmocap/tracking/regions.hpp"
 
 namespace cmocap {
@@ -15,7 +14,53 @@ namespace cmocap {
 namespace {
 
 constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
-constexpr double kKeep = 1.0;     // px: points this close to the new outline stay where they are
+
+
+// Each point's place on the closed `outline` (nearest of 4 samples per point, kept in order), then the points
+// around every stretch the points skip (a part that grew: the outline's arc between two neighbours much
+// longer than the usual spacing) spread evenly along it, taking in as few neighbours on either side as
+// give about the usual spacing there. Points elsewhere stay where they were (they are on the outline).
+Points spread_over_detours(const Points& points, Points outline) {
+  const int n = static_cast<int>(points.size()), m = 4 * n;
+  if ((signed_area(outline) > 0.0) != (signed_area(points) > 0.0)) std::reverse(outline.begin(), outline.end());
+  const Points b = resample_by_arc_length(outline, true, m);
+  std::vector<int> at(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    double best = 1e300;
+    for (int j = 0; j < m; ++j) {
+      const double d = glm::distance(points[static_cast<size_t>(i)], b[static_cast<size_t>(j)]);
+      if (d < best) best = d, at[static_cast<size_t>(i)] = j;
+    }
+  }
+  // Samples from point 0's, non-decreasing around the loop (a point that fell behind joins its predecessor).
+  std::vector<int> t(static_cast<size_t>(n + 1));
+  for (int i = 0; i < n; ++i) {
+    t[static_cast<size_t>(i)] = ((at[static_cast<size_t>(i)] - at[0]) % m + m) % m;
+    if (i > 0) t[static_cast<size_t>(i)] = std::max(t[static_cast<size_t>(i)], t[static_cast<size_t>(i - 1)]);
+  }
+  t[static_cast<size_t>(n)] = m;  // point 0 again, one loop on
+  Points out = points;
+  const int usual = 4;  // samples per point
+  for (int i = 0; i < n; ++i) {
+    if (t[static_cast<size_t>(i + 1)] - t[static_cast<size_t>(i)] <= 2 * usual) continue;
+    // Widen the window [lo, hi] (point indices, hi may pass n) until its points are about evenly spaced.
+    int lo = i, hi = i + 1;
+    auto span = [&](int a, int c) {
+      const int wraps_a = a < 0 ? -1 : 0, wraps_c = c > n ? 1 : 0;
+      return t[static_cast<size_t>(c - wraps_c * n)] + wraps_c * m - (t[static_cast<size_t>(a - wraps_a * n)] + wraps_a * m);
+    };
+    while (hi - lo < n / 2 && span(lo, hi) > static_cast<int>(1.5 * usual * (hi - lo))) --lo, ++hi;
+    const int first = t[static_cast<size_t>(((lo % n) + n) % n)] + (lo < 0 ? -m : 0);
+    const double step = static_cast<double>(span(lo, hi)) / (hi - lo);
+    for (int k = lo + 1; k < hi; ++k) {
+      const int idx = ((k % n) + n) % n;
+      const double pos = first + step * (k - lo);
+      const int j = ((static_cast<int>(std::lround(pos)) + at[0]) % m + m) % m;
+      out[static_cast<size_t>(idx)] = b[static_cast<size_t>(j)];
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -65,18 +110,7 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   outline.reserve(largest->size());
   for (const auto& p : *largest) outline.emplace_back(p.x + box.x, p.y + box.y);
   if (arc_length(outline, true) <= 0.0) return out;
-  const Points placed = assign_in_order(points, outline, s.spacing_weight, s.even_spacing);
-  // Keep the points that are on the new outline already (whole-pixel outline, sub-pixel points).
-  cv::Mat off = cv::Mat::ones(inside.size(), CV_8U);
-  cv::drawContours(off, blobs, static_cast<int>(largest - blobs.begin()), 0, 1);
-  cv::Mat distance;
-  cv::distanceTransform(off, distance, cv::DIST_L2, 3);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const long x = std::lround(points[i].x) - box.x, y = std::lround(points[i].y) - box.y;
-    const bool on = x >= 0 && y >= 0 && x < distance.cols && y < distance.rows &&
-                    distance.at<float>(static_cast<int>(y), static_cast<int>(x)) <= kKeep;
-    out.points[i] = on && glm::distance(placed[i], points[i]) <= 2.0 * kKeep ? points[i] : placed[i];
-  }
+  out.points = spread_over_detours(points, outline);
   out.grown = added;
   return out;
 }

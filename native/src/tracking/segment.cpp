@@ -80,7 +80,6 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
   AppearanceModel model;
   if (!s.graph_cut) {
     model.colours = learn_boundary_colours(bgr, points, s);
-    if (s.local_colours) model.local = learn_boundary_local_colours(bgr, points, s);
     return model;
   }
   const cv::Rect box = contour_box(points, 4.0, bgr.size());
@@ -101,7 +100,7 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
   Refinement out;
   out.points = predicted;
   if (!s.graph_cut) {
-    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s, &model.local);
+    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s);
     return {b.points, b.agreement, b.ok};
   }
   const double band_px = std::max(1.0, s.segment_band);

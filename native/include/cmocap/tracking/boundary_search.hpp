@@ -7,7 +7,6 @@
 
 #include "cmocap/contours/contour.hpp"
 #include "cmocap/tracking/colour_model.hpp"
-#include "cmocap/tracking/local_colours.hpp"
 #include "cmocap/tracking/settings.hpp"
 
 namespace cmocap {
@@ -28,14 +27,10 @@ Points untangle_contour(const Points& points, double spacing_weight, double even
 // or key frame): inside and the band up to settings.colour_band px around it.
 ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& settings);
 
-// The same bands counted in windows along the contour (settings.local_colour_radius).
-LocalColours learn_boundary_local_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& settings);
-
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; `model` the object's colours learned
 // where the contour was known (start or key frame). The model's outside colours are blended with this
-// frame's (settings.background_update) before the search. `local`, when given and not empty, are the key's
-// windows along the contour (learn_boundary_local_colours, same point count), blended alike.
+// frame's (settings.background_update) before the search.
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
-                               const TrackSettings& settings, const LocalColours* local = nullptr);
+                               const TrackSettings& settings);
 
 }  // namespace cmocap

@@ -21,9 +21,9 @@ struct Growth {
 // settings.grow_reach (fraction of the contour's bounding-box diagonal) of the region whose log ratio
 // (outside_log_ratio) is below -settings.grow_threshold, connected to the region, are added (after an
 // opening of 2 px that drops hairline and single-pixel look-alikes). When that adds less than
-// settings.grow_min_area of the area, the points are returned as they are; otherwise every point goes
-// onto the new outline in order (assign_in_order with settings.spacing_weight, even_spacing), except those
-// already within 1 px of it, which stay (sub-pixel accuracy where nothing changed).
+// settings.grow_min_area of the area, the points are returned as they are; otherwise the points next to
+// each grown part spread along it in order (as few neighbours as give about the contour's usual spacing
+// there), and the others stay where they are.
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& settings);
 
 }  // namespace cmocap

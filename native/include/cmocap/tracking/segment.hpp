@@ -7,7 +7,6 @@
 
 #include "cmocap/contours/contour.hpp"
 #include "cmocap/tracking/colour_model.hpp"
-#include "cmocap/tracking/local_colours.hpp"
 #include "cmocap/tracking/settings.hpp"
 
 namespace cmocap {
@@ -25,7 +24,6 @@ struct Refinement {
 struct AppearanceModel {
   cv::Mat foreground;  // GrabCut model (1 x 65 CV_64F); empty when it could not be learned
   ColourModel colours; // boundary search model
-  LocalColours local;  // its windows along the contour (settings.local_colours)
 };
 
 // Learns the inside colours of the closed contour `points` in the 8-bit BGR frame `bgr`.

@@ -63,11 +63,6 @@ struct TrackSettings {
   // global fit) of corners within about local_radius of it. The radius is a fraction of the contour's
   // bounding-box diagonal, dimensionless (parts scale with the animal); 0 turns it off.
   double local_radius = 0.2;
-  // Closed contours: then move each point by the dense optical flow (DIS) of the object pixels within
-  // dense_flow_radius px of it (median), so that thin fast parts (legs) carry their own points; points with
-  // no object pixels near them keep the corner-based prediction. Costs a DIS flow on the contour's box.
-  bool dense_flow = true;
-  double dense_flow_radius = 5.0;  // px
   // Closed contours: refine onto the object boundary by GrabCut segmentation in a band of +-segment_band px
   // around the predicted contour (object colours learned at the start/key frame and kept, background colours
   // learned in each frame), then assign points to the new boundary in order (dynamic programming) so that
@@ -95,17 +90,12 @@ struct TrackSettings {
   // of the contour's bounding-box diagonal, dimensionless) beyond it: parts a key left out (a leg lost
   // before it) are tracked again. Only when that adds at least grow_min_area of the enclosed area
   // (dimensionless) are the points moved onto the new outline; the colours are then learned again from it.
-  // grow_reach 0 turns it off. The key itself is returned as given.
+  // grow_reach 0 turns it off. The key itself is returned as given. grow_every_frame: the same after each
+  // frame's boundary search (with the key's colours), so that a part the search cut off comes back.
   double grow_reach = 0.1;
   double grow_threshold = 1.0;
   double grow_min_area = 0.01;
-  // Colour evidence from windows along the contour (each point's own neighbourhood: inside and surroundings
-  // within local_colour_radius of it, learned at the start/key frame, surroundings blended with each frame's
-  // as the contour-wide model's) instead of the contour-wide histograms alone; windows with few pixels fall
-  // back to the contour-wide model. The radius is a fraction of the contour's bounding-box diagonal,
-  // dimensionless.
-  bool local_colours = true;
-  double local_colour_radius = 0.07;
+  bool grow_every_frame = true;
   // Cost of neighbouring points' offsets differing, per px^2 of difference, 1/px^2.
   double search_smoothness = 0.3;
   // Surroundings' colours: learned up to colour_band px outside the key contour, then blended in each frame

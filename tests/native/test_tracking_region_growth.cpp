@@ -1,0 +1,150 @@
+// Region growth of a closed contour into clearly object-coloured neighbours (parts a key left out), with
+// known answers: a textured ellipse with a thin "leg" that the start contour misses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/images/frames.hpp"
+#include "cmocap/tracking/boundary_search.hpp"
+#include "cmocap/tracking/region_growth.hpp"
+#include "cmocap/tracking/tracker.hpp"
+#include "tracking_scenes.hpp"
+
+using cmocap::Points;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const glm::dvec2 kCentre{120.0, 90.0};
+constexpr double kRx = 60.0, kRy = 40.0;
+// The leg: a 12 px wide bar from inside the body down to y = kLegBottom (50 px below the body).
+const cv::Rect kLeg(150, 100, 12, 81);
+constexpr double kLegBottom = 180.0;
+
+Points ellipse(int n) {
+  Points p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n;
+    p.emplace_back(kCentre.x + kRx * std::cos(a), kCentre.y + kRy * std::sin(a));
+  }
+  return p;
+}
+
+// A reddish textured body with a leg of `leg` texture on a yellowish textured background.
+cv::Mat scene(cv::Scalar leg_colour) {
+  const cv::Size size(260, 230);
+  cv::Mat out = tracking_scenes::texture(size, {170, 160, 60}, 40.0, 1);
+  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 2);
+  const cv::Mat leg = tracking_scenes::texture(size, leg_colour, 60.0, 3);
+  cv::Mat body = cv::Mat::zeros(size, CV_8U), bar = cv::Mat::zeros(size, CV_8U);
+  cv::ellipse(body, cv::Point(120, 90), cv::Size(60, 40), 0.0, 0.0, 360.0, 255, cv::FILLED);
+  bar(kLeg).setTo(255);
+  leg.copyTo(out, bar);
+  skin.copyTo(out, body);
+  return out;
+}
+
+cmocap::TrackSettings reaching(double reach) {
+  cmocap::TrackSettings s;
+  s.grow_reach = reach;
+  return s;
+}
+
+double lowest(const Points& p) {
+  double y = -1e9;
+  for (const auto& q : p) y = std::max(y, q.y);
+  return y;
+}
+
+double signed_area(const Points& p) {
+  double a = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const glm::dvec2 u = p[i], v = p[(i + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return 0.5 * a;
+}
+
+}  // namespace
+
+TEST(RegionGrowth, RecoversALegTheContourMissedKeepingCountAndOrder) {
+  const cv::Mat image = scene({40, 70, 190});  // the leg has the body's colours
+  const Points start = ellipse(80);
+  const cmocap::TrackSettings s = reaching(0.5);  // 0.5 x the 144 px diagonal: the whole 50 px leg
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  ASSERT_EQ(g.points.size(), start.size());
+  // The leg's area (12 x ~50 px) against the ellipse's (~7500 px).
+  EXPECT_GT(g.grown, 0.05);
+  EXPECT_LT(g.grown, 0.15);
+  EXPECT_NEAR(lowest(g.points), kLegBottom, 2.5);
+  // Points on the leg, and every point on the grown shape's outline (within 1.5 px of body or leg).
+  int on_leg = 0;
+  for (const auto& p : g.points) {
+    if (p.y > kCentre.y + kRy + 3.0) {
+      ++on_leg;
+      EXPECT_GT(p.x, kLeg.x - 2.0);
+      EXPECT_LT(p.x, kLeg.x + kLeg.width + 1.0);
+    }
+  }
+  EXPECT_GE(on_leg, 6);
+  // Order: same orientation, and walking the points goes once around the centre (the angle about the body's
+  // centre turns by a full turn in total with no step back by more than a few degrees).
+  EXPECT_GT(signed_area(g.points) * signed_area(start), 0.0);
+  double turned = 0.0;
+  for (size_t i = 0; i < g.points.size(); ++i) {
+    const glm::dvec2 a = g.points[i] - kCentre, b = g.points[(i + 1) % g.points.size()] - kCentre;
+    const double step = std::atan2(a.x * b.y - a.y * b.x, glm::dot(a, b));
+    EXPECT_GT(step, -0.1) << "point " << i << " steps back";
+    turned += step;
+  }
+  EXPECT_NEAR(turned, 2.0 * kPi, 1e-6);
+}
+
+TEST(RegionGrowth, ReachesOnlyGrowReachBeyondTheContour) {
+  const cv::Mat image = scene({40, 70, 190});
+  const Points start = ellipse(80);
+  const cmocap::TrackSettings s = reaching(0.1);  // 14.4 px of the 50 px leg
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  // Some way down the leg (points are ~4 px apart, so the stub's bottom edge may fall between two), never
+  // further than the reach.
+  const double reach_line = kCentre.y + kRy + 0.1 * std::hypot(2.0 * kRx, 2.0 * kRy);
+  EXPECT_GT(g.grown, 0.01);
+  EXPECT_LE(lowest(g.points), reach_line + 1.0);
+  EXPECT_GT(lowest(g.points), kCentre.y + kRy + 5.0);
+}
+
+TEST(RegionGrowth, DoesNotGrowIntoColoursThatAreNotTheObjects) {
+  const cv::Mat image = scene({60, 170, 60});  // a green bar: neither the body's nor the background's colours
+  const Points start = ellipse(80);
+  const cmocap::TrackSettings s = reaching(0.5);
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  EXPECT_EQ(g.grown, 0.0);
+  for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(g.points[i], start[i]);
+}
+
+TEST(RegionGrowth, LeavesAContourOnItsWholeObjectAsItIs) {
+  const cv::Mat image = scene({170, 160, 60});  // no leg: the bar is background
+  const Points start = ellipse(80);
+  const cmocap::TrackSettings s = reaching(0.5);
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  EXPECT_EQ(g.grown, 0.0);
+  for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(g.points[i], start[i]);
+}
+
+TEST(RegionGrowth, TrackingFromAContourThatMissedTheLegFindsIt) {
+  const cv::Mat image = scene({40, 70, 190});
+  cmocap::InMemoryFrames frames({image, image, image});
+  const Points start = ellipse(80);
+  cmocap::TrackSettings s = reaching(0.5);
+  const auto grown = cmocap::track_range(frames, 0, 2, start, {}, true, s);
+  ASSERT_EQ(grown.size(), 3u);
+  EXPECT_EQ(grown[0].points, start);  // the start contour is returned as given
+  EXPECT_NEAR(lowest(grown[1].points), kLegBottom, 3.0);
+  EXPECT_NEAR(lowest(grown[2].points), kLegBottom, 3.0);
+  s.grow_reach = 0.0;
+  const auto plain = cmocap::track_range(frames, 0, 2, start, {}, true, s);
+  EXPECT_LT(lowest(plain[2].points), kCentre.y + kRy + 16.0);  // the 15 px search alone cannot reach the foot
+}
