@@ -32,13 +32,17 @@ Points spread_over_detours(const Points& points, Points outline) {
       if (d < best) best = d, at[static_cast<size_t>(i)] = j;
     }
   }
-  // Samples from point 0's, non-decreasing around the loop (a point that fell behind joins its predecessor).
-  std::vector<int> t(static_cast<size_t>(n + 1));
-  for (int i = 0; i < n; ++i) {
-    t[static_cast<size_t>(i)] = ((at[static_cast<size_t>(i)] - at[0]) % m + m) % m;
-    if (i > 0) t[static_cast<size_t>(i)] = std::max(t[static_cast<size_t>(i)], t[static_cast<size_t>(i - 1)]);
+  // Samples from point 0's, step by step around the loop: a step back (by less than half the loop) is a point
+  // that fell behind its predecessor and joins it. Steps that add up to more than one loop: the points do not
+  // follow the outline in order (it is not theirs), so they stay as they are.
+  std::vector<int> t(static_cast<size_t>(n + 1), 0);
+  int unwrapped = 0;
+  for (int i = 1; i <= n; ++i) {
+    const int step = ((at[static_cast<size_t>(i % n)] - at[static_cast<size_t>(i - 1)]) % m + m) % m;
+    unwrapped += step > m / 2 ? step - m : step;
+    t[static_cast<size_t>(i)] = std::max(unwrapped, t[static_cast<size_t>(i - 1)]);
   }
-  t[static_cast<size_t>(n)] = m;  // point 0 again, one loop on
+  if (unwrapped != m) return points;
   Points out = points;
   const int usual = 4;  // samples per point
   for (int i = 0; i < n; ++i) {
