@@ -85,23 +85,24 @@ struct TrackSettings {
   double search_edge_contrast = 40.0;  // grey levels per px
   // Cost of moving a point off its prediction, per px^2 of its offset, 1/px^2.
   double search_prior_weight = 0.02;
-  // At a start or key frame, the contour's region grows into neighbouring pixels whose colour is much more
-  // the object's than the surroundings' (log ratio below -grow_threshold, nats), up to grow_reach (fraction
-  // of the contour's bounding-box diagonal, dimensionless) beyond it: parts a key left out (a leg lost
-  // before it) are tracked again. Only when that adds at least grow_min_area of the enclosed area
-  // (dimensionless) are the points moved onto the new outline; the colours are then learned again from it.
-  // grow_reach 0 turns it off. The key itself is returned as given. grow_every_frame: the same after each
-  // frame's boundary search (with the key's colours), so that a part the search cut off comes back.
-  double grow_reach = 0.1;
-  double grow_threshold = 1.0;
-  double grow_min_area = 0.01;
-  bool grow_every_frame = true;
   // Cost of neighbouring points' offsets differing, per px^2 of difference, 1/px^2.
   double search_smoothness = 0.3;
   // Surroundings' colours: learned up to colour_band px outside the key contour, then blended in each frame
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
   double background_update = 0.5;
+  // At a start or key frame, the contour's region grows into neighbouring pixels whose colour is much more
+  // the object's than the surroundings' (log ratio below -grow_threshold, nats), up to grow_reach (fraction
+  // of the contour's bounding-box diagonal, dimensionless) beyond it: parts a key left out (a leg lost
+  // before it) are tracked again. Only when that adds at least grow_min_area of the enclosed area
+  // (dimensionless) do the points next to each grown part spread along it (the others stay); at a start or key
+  // frame the colours are then learned again from the grown contour.
+  // grow_reach 0 turns it off. The key itself is returned as given. grow_every_frame: the same after each
+  // frame's boundary search (with the key's colours), so that a part the search cut off comes back.
+  double grow_reach = 0.1;
+  double grow_threshold = 1.0;
+  double grow_min_area = 0.01;
+  bool grow_every_frame = true;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
   // Boxes larger than this are segmented downscaled to this many pixels (bounds the cost at high resolution);
