@@ -59,15 +59,6 @@ double lowest(const Points& p) {
   return y;
 }
 
-double signed_area(const Points& p) {
-  double a = 0.0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const glm::dvec2 u = p[i], v = p[(i + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return 0.5 * a;
-}
-
 }  // namespace
 
 TEST(RegionGrowth, RecoversALegTheContourMissedKeepingCountAndOrder) {
@@ -92,7 +83,7 @@ TEST(RegionGrowth, RecoversALegTheContourMissedKeepingCountAndOrder) {
   EXPECT_GE(on_leg, 6);
   // Order: same orientation, and walking the points goes once around the centre (the angle about the body's
   // centre turns by a full turn in total with no step back by more than a few degrees).
-  EXPECT_GT(signed_area(g.points) * signed_area(start), 0.0);
+  EXPECT_GT(cmocap::signed_area(g.points) * cmocap::signed_area(start), 0.0);
   double turned = 0.0;
   for (size_t i = 0; i < g.points.size(); ++i) {
     const glm::dvec2 a = g.points[i] - kCentre, b = g.points[(i + 1) % g.points.size()] - kCentre;
@@ -116,8 +107,9 @@ TEST(RegionGrowth, ReachesOnlyGrowReachBeyondTheContour) {
   EXPECT_GT(lowest(g.points), kCentre.y + kRy + 5.0);
 }
 
-TEST(RegionGrowth, DoesNotGrowIntoColoursThatAreNotTheObjects) {
-  const cv::Mat image = scene({60, 170, 60});  // a green bar: neither the body's nor the background's colours
+// Growing from the ellipse on scene(bar_colour) changes nothing.
+void expect_no_growth(cv::Scalar bar_colour) {
+  const cv::Mat image = scene(bar_colour);
   const Points start = ellipse(80);
   const cmocap::TrackSettings s = reaching(0.5);
   const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
@@ -125,13 +117,12 @@ TEST(RegionGrowth, DoesNotGrowIntoColoursThatAreNotTheObjects) {
   for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(g.points[i], start[i]);
 }
 
+TEST(RegionGrowth, DoesNotGrowIntoColoursThatAreNotTheObjects) {
+  expect_no_growth({60, 170, 60});  // a green bar: neither the body's nor the background's colours
+}
+
 TEST(RegionGrowth, LeavesAContourOnItsWholeObjectAsItIs) {
-  const cv::Mat image = scene({170, 160, 60});  // no leg: the bar is background
-  const Points start = ellipse(80);
-  const cmocap::TrackSettings s = reaching(0.5);
-  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
-  EXPECT_EQ(g.grown, 0.0);
-  for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(g.points[i], start[i]);
+  expect_no_growth({170, 160, 60});  // no leg: the bar is background
 }
 
 TEST(RegionGrowth, TrackingFromAContourThatMissedTheLegFindsIt) {
