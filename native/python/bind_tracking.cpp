@@ -165,6 +165,17 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def_readwrite("local_radius", &TrackSettings::local_radius,
                      "Radius of the local per-part motion residual as a fraction of the contour's bounding-box "
                      "diagonal; 0 disables it. Default 0.2.")
+      .def_readwrite("grow_reach", &TrackSettings::grow_reach,
+                     "At start and key frames the region grows into neighbouring clearly object-coloured pixels up "
+                     "to this far beyond the contour, as a fraction of its bounding-box diagonal; 0 turns it off. "
+                     "Default 0.1.")
+      .def_readwrite("grow_threshold", &TrackSettings::grow_threshold,
+                     "Log-likelihood ratio (nats) by which a pixel's colour must favour the object to be grown into. "
+                     "Default 1.0.")
+      .def_readwrite("grow_min_area", &TrackSettings::grow_min_area,
+                     "Growth smaller than this fraction of the enclosed area leaves the contour as it is. Default 0.01.")
+      .def_readwrite("grow_every_frame", &TrackSettings::grow_every_frame,
+                     "Grow the same way after every frame's boundary search (with the key's colours). Default True.")
       .def_readwrite("segment", &TrackSettings::segment,
                      "Closed contours: refine onto the object by GrabCut in a band. Default True.")
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")

@@ -1,0 +1,122 @@
+#include "cmocap/tracking/region_growth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "cmocap/tracking/regions.hpp"
+
+namespace cmocap {
+
+namespace {
+
+constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
+
+
+// Each point's place on the closed `outline` (nearest of 4 samples per point, kept in order), then the points
+// around every stretch the points skip (a part that grew: the outline's arc between two neighbours much
+// longer than the usual spacing) spread evenly along it, taking in as few neighbours on either side as
+// give about the usual spacing there. Points elsewhere stay where they were (they are on the outline).
+Points spread_over_detours(const Points& points, Points outline) {
+  const int n = static_cast<int>(points.size()), m = 4 * n;
+  if ((signed_area(outline) > 0.0) != (signed_area(points) > 0.0)) std::reverse(outline.begin(), outline.end());
+  const Points b = resample_by_arc_length(outline, true, m);
+  std::vector<int> at(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    double best = 1e300;
+    for (int j = 0; j < m; ++j) {
+      const double d = glm::distance(points[static_cast<size_t>(i)], b[static_cast<size_t>(j)]);
+      if (d < best) best = d, at[static_cast<size_t>(i)] = j;
+    }
+  }
+  // Samples from point 0's, step by step around the loop: a step back (by less than half the loop) is a point
+  // that fell behind its predecessor and joins it. Steps that add up to more than one loop: the points do not
+  // follow the outline in order (it is not theirs), so they stay as they are.
+  std::vector<int> t(static_cast<size_t>(n + 1), 0);
+  int unwrapped = 0;
+  for (int i = 1; i <= n; ++i) {
+    const int step = ((at[static_cast<size_t>(i % n)] - at[static_cast<size_t>(i - 1)]) % m + m) % m;
+    unwrapped += step > m / 2 ? step - m : step;
+    t[static_cast<size_t>(i)] = std::max(unwrapped, t[static_cast<size_t>(i - 1)]);
+  }
+  if (unwrapped != m) return points;
+  Points out = points;
+  const int usual = 4;  // samples per point
+  for (int i = 0; i < n; ++i) {
+    if (t[static_cast<size_t>(i + 1)] - t[static_cast<size_t>(i)] <= 2 * usual) continue;
+    // Widen the window [lo, hi] (point indices, hi may pass n) until its points are about evenly spaced.
+    int lo = i, hi = i + 1;
+    auto span = [&](int a, int c) {
+      const int wraps_a = a < 0 ? -1 : 0, wraps_c = c > n ? 1 : 0;
+      return t[static_cast<size_t>(c - wraps_c * n)] + wraps_c * m - (t[static_cast<size_t>(a - wraps_a * n)] + wraps_a * m);
+    };
+    while (hi - lo < n / 2 && span(lo, hi) > static_cast<int>(1.5 * usual * (hi - lo))) --lo, ++hi;
+    const int first = t[static_cast<size_t>(((lo % n) + n) % n)] + (lo < 0 ? -m : 0);
+    const double step = static_cast<double>(span(lo, hi)) / (hi - lo);
+    for (int k = lo + 1; k < hi; ++k) {
+      const int idx = ((k % n) + n) % n;
+      const double pos = first + step * (k - lo);
+      const int j = ((static_cast<int>(std::lround(pos)) + at[0]) % m + m) % m;
+      out[static_cast<size_t>(idx)] = b[static_cast<size_t>(j)];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& s) {
+  Growth out{points, 0.0};
+  if (model.empty() || points.size() < 3 || !(s.grow_reach > 0.0)) return out;
+  glm::dvec2 lo = points[0], hi = points[0];
+  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const double reach = s.grow_reach * glm::length(hi - lo);
+  if (!(reach >= 1.0)) return out;
+  const cv::Rect box = contour_box(points, reach + 2.0, bgr.size());
+  if (box.width < 4 || box.height < 4) return out;
+  const cv::Mat inside = contour_region_mask(points, true, 0.0, box);
+  const double area = cv::countNonZero(inside);
+  if (area < 16.0) return out;
+
+  cv::Mat near, candidate;
+  cv::dilate(inside, near, disc_element(reach));
+  candidate = (outside_log_ratio(model, bgr(box)) < static_cast<float>(-s.grow_threshold)) & near;
+  cv::morphologyEx(candidate | inside, candidate, cv::MORPH_OPEN, disc_element(kOpening));
+  candidate |= inside;
+  // Only what is connected to the region: look-alikes elsewhere in the reach are not the object.
+  cv::Mat labels;
+  cv::connectedComponents(candidate, labels, 8, CV_32S);
+  std::vector<char> touches(static_cast<size_t>(box.area()) + 1, 0);
+  for (int y = 0; y < inside.rows; ++y)
+    for (int x = 0; x < inside.cols; ++x)
+      if (inside.at<uchar>(y, x)) touches[static_cast<size_t>(labels.at<int>(y, x))] = 1;
+  cv::Mat grown = cv::Mat::zeros(inside.size(), CV_8U);
+  for (int y = 0; y < grown.rows; ++y)
+    for (int x = 0; x < grown.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l > 0 && touches[static_cast<size_t>(l)]) grown.at<uchar>(y, x) = 255;
+    }
+  std::vector<std::vector<cv::Point>> blobs;
+  cv::findContours(grown, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  if (largest == blobs.end() || largest->size() < 3) return out;
+  cv::Mat filled = cv::Mat::zeros(inside.size(), CV_8U);
+  cv::drawContours(filled, blobs, static_cast<int>(largest - blobs.begin()), 255, cv::FILLED);
+  const double added = cv::countNonZero(filled & ~inside) / area;
+  if (added < s.grow_min_area) return out;
+
+  Points outline;
+  outline.reserve(largest->size());
+  for (const auto& p : *largest) outline.emplace_back(p.x + box.x, p.y + box.y);
+  if (arc_length(outline, true) <= 0.0) return out;
+  out.points = spread_over_detours(points, outline);
+  out.grown = added;
+  return out;
+}
+
+}  // namespace cmocap
