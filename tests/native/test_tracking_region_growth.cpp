@@ -139,3 +139,18 @@ TEST(RegionGrowth, TrackingFromAContourThatMissedTheLegFindsIt) {
   const auto plain = cmocap::track_range(frames, 0, 2, start, {}, true, s);
   EXPECT_LT(lowest(plain[2].points), kCentre.y + kRy + 16.0);  // the 15 px search alone cannot reach the foot
 }
+
+// The same scene three times larger: the box is grown on a subsampled grid, and the leg still comes back, in
+// frame pixels.
+TEST(RegionGrowth, RecoversTheLegOnALargeFrameGrownOnASubsampledGrid) {
+  cv::Mat image;
+  cv::resize(scene({40, 70, 190}), image, cv::Size(), 3.0, 3.0, cv::INTER_NEAREST);
+  Points start = ellipse(80);
+  for (auto& p : start) p = (p + 0.5) * 3.0 - 0.5;
+  const cmocap::TrackSettings s = reaching(0.5);
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  ASSERT_EQ(g.points.size(), start.size());
+  EXPECT_GT(g.grown, 0.05);
+  EXPECT_LT(g.grown, 0.15);
+  EXPECT_NEAR(lowest(g.points), (kLegBottom + 0.5) * 3.0 - 0.5, 3.0 * 2.5 + 3.0);
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
@@ -14,6 +15,7 @@ namespace cmocap {
 namespace {
 
 constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
+constexpr double kMaxPixels = 40000.0;  // pixels of a box grown at full resolution
 
 
 // Each point's place on the closed `outline` (nearest of 4 samples per point, kept in order), then the points
@@ -75,30 +77,59 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double reach = s.grow_reach * glm::length(hi - lo);
   if (!(reach >= 1.0)) return out;
-  const cv::Rect box = contour_box(points, reach + 2.0, bgr.size());
-  if (box.width < 4 || box.height < 4) return out;
-  const cv::Mat inside = contour_region_mask(points, true, 0.0, box);
+  const cv::Rect frame_box = contour_box(points, reach + 2.0, bgr.size());
+  if (frame_box.width < 4 || frame_box.height < 4) return out;
+  // Large boxes are grown on every second (third, ...) pixel (no colour mixing): parts worth adding are
+  // several px wide, and the cost stays bounded.
+  const int step = std::max(1, static_cast<int>(std::floor(std::sqrt(frame_box.area() / kMaxPixels))));
+  Points local(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    local[i] = (points[i] - glm::dvec2(frame_box.x, frame_box.y)) / static_cast<double>(step);
+  cv::Mat image;
+  if (step > 1)
+    cv::resize(bgr(frame_box), image, cv::Size(frame_box.width / step, frame_box.height / step), 0, 0, cv::INTER_NEAREST);
+  else
+    image = bgr(frame_box);
+  const cv::Rect box(0, 0, image.cols, image.rows);
+  const cv::Mat inside = contour_region_mask(local, true, 0.0, box);
   const double area = cv::countNonZero(inside);
   if (area < 16.0) return out;
 
-  cv::Mat near, candidate;
-  cv::dilate(inside, near, disc_element(reach));
-  candidate = (outside_log_ratio(model, bgr(box)) < static_cast<float>(-s.grow_threshold)) & near;
-  cv::morphologyEx(candidate | inside, candidate, cv::MORPH_OPEN, disc_element(kOpening));
+  // Within the reach: the region plus a round-capped band along the outline (the dilation by a disc of that
+  // radius, at the cost of the band's area: a dilation's grows with the radius).
+  const cv::Mat near = contour_region_mask(local, true, reach / step, box);
+  // Object-coloured pixels there (the log ratio looked up only where it is needed).
+  const LogRatioTable colours(model, std::numeric_limits<float>::max());
+  const float threshold = static_cast<float>(-s.grow_threshold);
+  cv::Mat candidate(box.size(), CV_8U);
+  for (int y = 0; y < box.height; ++y) {
+    const uchar* n = near.ptr<uchar>(y);
+    const uchar* in = inside.ptr<uchar>(y);
+    const cv::Vec3b* c = image.ptr<cv::Vec3b>(y);
+    uchar* o = candidate.ptr<uchar>(y);
+    for (int x = 0; x < box.width; ++x) o[x] = in[x] || (n[x] && colours.at(c[x]) < threshold) ? 255 : 0;
+  }
+  cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(kOpening / step));
+  // Too few object-like pixels outside the region to add grow_min_area: nothing grows (the common case,
+  // decided before the connected components and outlines).
+  if (cv::countNonZero(candidate & ~inside) < s.grow_min_area * area) return out;
   candidate |= inside;
   // Only what is connected to the region: look-alikes elsewhere in the reach are not the object.
   cv::Mat labels;
-  cv::connectedComponents(candidate, labels, 8, CV_32S);
-  std::vector<char> touches(static_cast<size_t>(box.area()) + 1, 0);
-  for (int y = 0; y < inside.rows; ++y)
+  const int count = cv::connectedComponents(candidate, labels, 8, CV_32S);
+  std::vector<char> touches(static_cast<size_t>(count) + 1, 0);
+  for (int y = 0; y < inside.rows; ++y) {
+    const uchar* in = inside.ptr<uchar>(y);
+    const int* l = labels.ptr<int>(y);
     for (int x = 0; x < inside.cols; ++x)
-      if (inside.at<uchar>(y, x)) touches[static_cast<size_t>(labels.at<int>(y, x))] = 1;
-  cv::Mat grown = cv::Mat::zeros(inside.size(), CV_8U);
-  for (int y = 0; y < grown.rows; ++y)
-    for (int x = 0; x < grown.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      if (l > 0 && touches[static_cast<size_t>(l)]) grown.at<uchar>(y, x) = 255;
-    }
+      if (in[x]) touches[static_cast<size_t>(l[x])] = 1;
+  }
+  cv::Mat grown(inside.size(), CV_8U);
+  for (int y = 0; y < grown.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* g = grown.ptr<uchar>(y);
+    for (int x = 0; x < grown.cols; ++x) g[x] = l[x] > 0 && touches[static_cast<size_t>(l[x])] ? 255 : 0;
+  }
   std::vector<std::vector<cv::Point>> blobs;
   cv::findContours(grown, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
@@ -112,7 +143,7 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
 
   Points outline;
   outline.reserve(largest->size());
-  for (const auto& p : *largest) outline.emplace_back(p.x + box.x, p.y + box.y);
+  for (const auto& p : *largest) outline.emplace_back(p.x * step + frame_box.x, p.y * step + frame_box.y);
   if (arc_length(outline, true) <= 0.0) return out;
   out.points = spread_over_detours(points, outline);
   out.grown = added;

@@ -23,7 +23,8 @@ struct Growth {
 // opening of 2 px that drops hairline and single-pixel look-alikes). When that adds less than
 // settings.grow_min_area of the area, the points are returned as they are; otherwise the points next to
 // each grown part spread along it in order (as few neighbours as give about the contour's usual spacing
-// there), and the others stay where they are.
+// there), and the others stay where they are. Boxes over 40,000 pixels are grown on every second (third, ...)
+// pixel, so that the cost per frame stays bounded at any contour size.
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& settings);
 
 }  // namespace cmocap
