@@ -81,9 +81,11 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   const double area = cv::countNonZero(inside);
   if (area < 16.0) return out;
 
-  cv::Mat near, candidate;
-  cv::dilate(inside, near, disc_element(reach));
-  candidate = (outside_log_ratio(model, bgr(box)) < static_cast<float>(-s.grow_threshold)) & near;
+  // Within the reach: a distance transform, not a dilation by a disc of that radius (O(pixels), not O(pixels x
+  // radius)).
+  cv::Mat distance, candidate;
+  cv::distanceTransform(~inside, distance, cv::DIST_L2, 3);
+  candidate = (outside_log_ratio(model, bgr(box)) < static_cast<float>(-s.grow_threshold)) & (distance <= reach);
   cv::morphologyEx(candidate | inside, candidate, cv::MORPH_OPEN, disc_element(kOpening));
   candidate |= inside;
   // Only what is connected to the region: look-alikes elsewhere in the reach are not the object.
