@@ -12,6 +12,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "cmocap/tracking/region_growth.hpp"
 #include "cmocap/tracking/segment.hpp"
 
 namespace {
@@ -72,8 +73,20 @@ void refine(benchmark::State& state, bool graph_cut) {
 void BM_BoundarySearch(benchmark::State& state) { refine(state, false); }
 void BM_GrabCut(benchmark::State& state) { refine(state, true); }
 
+// The region growth that follows the boundary search in each frame (settings.grow_every_frame), on its result.
+void BM_RegionGrowth(benchmark::State& state) {
+  const cv::Size size = state.range(0) == 1080 ? cv::Size(1920, 1080) : cv::Size(854, 480);
+  const Scene scene = make_scene(size);
+  const Points points = resample_by_arc_length(scene.outline, true, static_cast<int>(state.range(1)));
+  const TrackSettings s;
+  const AppearanceModel model = learn_appearance(scene.key, points, s);
+  const Points searched = refine_by_segmentation(scene.frame, points, model, s).points;
+  for (auto _ : state) benchmark::DoNotOptimize(grow_region(scene.frame, searched, model.colours, s));
+}
+
 }  // namespace
 
 BENCHMARK(BM_BoundarySearch)->ArgsProduct({{480, 1080}, {50, 200}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GrabCut)->ArgsProduct({{480, 1080}, {50, 200}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RegionGrowth)->ArgsProduct({{480, 1080}, {50, 200}})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -139,3 +139,16 @@ TEST(RegionGrowth, TrackingFromAContourThatMissedTheLegFindsIt) {
   const auto plain = cmocap::track_range(frames, 0, 2, start, {}, true, s);
   EXPECT_LT(lowest(plain[2].points), kCentre.y + kRy + 16.0);  // the 15 px search alone cannot reach the foot
 }
+
+TEST(RegionGrowth, ALargeBoxIsGrownDownscaledWithTheSameResult) {
+  // The scene at 5x: the box exceeds segment_max_pixels and is worked on at about a third of the resolution.
+  cv::Mat image;
+  cv::resize(scene({40, 70, 190}), image, cv::Size(), 5.0, 5.0, cv::INTER_NEAREST);
+  Points start = ellipse(80);
+  for (auto& p : start) p = (p + 0.5) * 5.0 - 0.5;
+  const cmocap::TrackSettings s = reaching(0.5);
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  EXPECT_GT(g.grown, 0.05);
+  EXPECT_LT(g.grown, 0.15);
+  EXPECT_NEAR(lowest(g.points), (kLegBottom + 0.5) * 5.0 - 0.5, 5.0 * 2.5);
+}

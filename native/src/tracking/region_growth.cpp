@@ -77,7 +77,18 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   if (!(reach >= 1.0)) return out;
   const cv::Rect box = contour_box(points, reach + 2.0, bgr.size());
   if (box.width < 4 || box.height < 4) return out;
-  const cv::Mat inside = contour_region_mask(points, true, 0.0, box);
+  // Large boxes are worked on downscaled to at most settings.segment_max_pixels (nearest pixels: real
+  // colours, as the colour model was learned): a part is found to a fraction of the box, at a bounded cost.
+  double scale = 1.0;
+  cv::Mat image = bgr(box);
+  if (s.segment_max_pixels > 0.0 && box.area() > s.segment_max_pixels) {
+    scale = std::sqrt(s.segment_max_pixels / box.area());
+    cv::resize(bgr(box), image, cv::Size(), scale, scale, cv::INTER_NEAREST);
+    scale = static_cast<double>(image.cols) / box.width;
+  }
+  Points local(points.size());
+  for (size_t i = 0; i < points.size(); ++i) local[i] = (points[i] - glm::dvec2(box.x, box.y) + 0.5) * scale - 0.5;
+  const cv::Mat inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, image.cols, image.rows));
   const double area = cv::countNonZero(inside);
   if (area < 16.0) return out;
 
@@ -85,13 +96,13 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   // radius)).
   cv::Mat distance, candidate;
   cv::distanceTransform(~inside, distance, cv::DIST_L2, 3);
-  candidate = (outside_log_ratio(model, bgr(box)) < static_cast<float>(-s.grow_threshold)) & (distance <= reach);
-  cv::morphologyEx(candidate | inside, candidate, cv::MORPH_OPEN, disc_element(kOpening));
+  candidate = (outside_log_ratio(model, image) < static_cast<float>(-s.grow_threshold)) & (distance <= reach * scale);
+  cv::morphologyEx(candidate | inside, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * scale)));
   candidate |= inside;
   // Only what is connected to the region: look-alikes elsewhere in the reach are not the object.
   cv::Mat labels;
   cv::connectedComponents(candidate, labels, 8, CV_32S);
-  std::vector<char> touches(static_cast<size_t>(box.area()) + 1, 0);
+  std::vector<char> touches(inside.total() + 1, 0);
   for (int y = 0; y < inside.rows; ++y)
     for (int x = 0; x < inside.cols; ++x)
       if (inside.at<uchar>(y, x)) touches[static_cast<size_t>(labels.at<int>(y, x))] = 1;
@@ -114,7 +125,7 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
 
   Points outline;
   outline.reserve(largest->size());
-  for (const auto& p : *largest) outline.emplace_back(p.x + box.x, p.y + box.y);
+  for (const auto& p : *largest) outline.emplace_back((p.x + 0.5) / scale - 0.5 + box.x, (p.y + 0.5) / scale - 0.5 + box.y);
   if (arc_length(outline, true) <= 0.0) return out;
   out.points = spread_over_detours(points, outline);
   out.grown = added;
