@@ -15,7 +15,6 @@ namespace cmocap {
 namespace {
 
 constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
-constexpr double kMaxPixels = 40000.0;  // pixels of a box grown at full resolution
 
 
 // Each point's place on the closed `outline` (nearest of 4 samples per point, kept in order), then the points
@@ -77,59 +76,54 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double reach = s.grow_reach * glm::length(hi - lo);
   if (!(reach >= 1.0)) return out;
-  const cv::Rect frame_box = contour_box(points, reach + 2.0, bgr.size());
-  if (frame_box.width < 4 || frame_box.height < 4) return out;
-  // Large boxes are grown on every second (third, ...) pixel (no colour mixing): parts worth adding are
-  // several px wide, and the cost stays bounded.
-  const int step = std::max(1, static_cast<int>(std::floor(std::sqrt(frame_box.area() / kMaxPixels))));
+  const cv::Rect box = contour_box(points, reach + 2.0, bgr.size());
+  if (box.width < 4 || box.height < 4) return out;
+  // Large boxes are worked on downscaled to at most settings.segment_max_pixels (nearest pixels: real
+  // colours, as the colour model was learned): a part is found to a fraction of the box, at a bounded cost.
+  double scale = 1.0;
+  cv::Mat image = bgr(box);
+  if (s.segment_max_pixels > 0.0 && box.area() > s.segment_max_pixels) {
+    scale = std::sqrt(s.segment_max_pixels / box.area());
+    cv::resize(bgr(box), image, cv::Size(), scale, scale, cv::INTER_NEAREST);
+    scale = static_cast<double>(image.cols) / box.width;
+  }
   Points local(points.size());
-  for (size_t i = 0; i < points.size(); ++i)
-    local[i] = (points[i] - glm::dvec2(frame_box.x, frame_box.y)) / static_cast<double>(step);
-  cv::Mat image;
-  if (step > 1)
-    cv::resize(bgr(frame_box), image, cv::Size(frame_box.width / step, frame_box.height / step), 0, 0, cv::INTER_NEAREST);
-  else
-    image = bgr(frame_box);
-  const cv::Rect box(0, 0, image.cols, image.rows);
-  const cv::Mat inside = contour_region_mask(local, true, 0.0, box);
+  for (size_t i = 0; i < points.size(); ++i) local[i] = (points[i] - glm::dvec2(box.x, box.y) + 0.5) * scale - 0.5;
+  const cv::Mat inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, image.cols, image.rows));
   const double area = cv::countNonZero(inside);
   if (area < 16.0) return out;
 
-  // Within the reach: the region plus a round-capped band along the outline (the dilation by a disc of that
-  // radius, at the cost of the band's area: a dilation's grows with the radius).
-  const cv::Mat near = contour_region_mask(local, true, reach / step, box);
-  // Object-coloured pixels there (the log ratio looked up only where it is needed).
+  // Within the reach: the region and a round-capped band along its outline (a dilation by a disc of that
+  // radius at the cost of the band's area); object-coloured pixels there, the log ratio looked up only there.
+  const cv::Mat near = contour_region_mask(local, true, reach * scale, cv::Rect(0, 0, image.cols, image.rows));
   const LogRatioTable colours(model, std::numeric_limits<float>::max());
   const float threshold = static_cast<float>(-s.grow_threshold);
-  cv::Mat candidate(box.size(), CV_8U);
-  for (int y = 0; y < box.height; ++y) {
+  cv::Mat candidate(inside.size(), CV_8U);
+  for (int y = 0; y < inside.rows; ++y) {
     const uchar* n = near.ptr<uchar>(y);
     const uchar* in = inside.ptr<uchar>(y);
     const cv::Vec3b* c = image.ptr<cv::Vec3b>(y);
     uchar* o = candidate.ptr<uchar>(y);
-    for (int x = 0; x < box.width; ++x) o[x] = in[x] || (n[x] && colours.at(c[x]) < threshold) ? 255 : 0;
+    for (int x = 0; x < inside.cols; ++x) o[x] = in[x] || (n[x] && colours.at(c[x]) < threshold) ? 255 : 0;
   }
-  cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(kOpening / step));
+  cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * scale)));
   // Too few object-like pixels outside the region to add grow_min_area: nothing grows (the common case,
   // decided before the connected components and outlines).
   if (cv::countNonZero(candidate & ~inside) < s.grow_min_area * area) return out;
   candidate |= inside;
   // Only what is connected to the region: look-alikes elsewhere in the reach are not the object.
   cv::Mat labels;
-  const int count = cv::connectedComponents(candidate, labels, 8, CV_32S);
-  std::vector<char> touches(static_cast<size_t>(count) + 1, 0);
-  for (int y = 0; y < inside.rows; ++y) {
-    const uchar* in = inside.ptr<uchar>(y);
-    const int* l = labels.ptr<int>(y);
+  cv::connectedComponents(candidate, labels, 8, CV_32S);
+  std::vector<char> touches(inside.total() + 1, 0);
+  for (int y = 0; y < inside.rows; ++y)
     for (int x = 0; x < inside.cols; ++x)
-      if (in[x]) touches[static_cast<size_t>(l[x])] = 1;
-  }
-  cv::Mat grown(inside.size(), CV_8U);
-  for (int y = 0; y < grown.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* g = grown.ptr<uchar>(y);
-    for (int x = 0; x < grown.cols; ++x) g[x] = l[x] > 0 && touches[static_cast<size_t>(l[x])] ? 255 : 0;
-  }
+      if (inside.at<uchar>(y, x)) touches[static_cast<size_t>(labels.at<int>(y, x))] = 1;
+  cv::Mat grown = cv::Mat::zeros(inside.size(), CV_8U);
+  for (int y = 0; y < grown.rows; ++y)
+    for (int x = 0; x < grown.cols; ++x) {
+      const int l = labels.at<int>(y, x);
+      if (l > 0 && touches[static_cast<size_t>(l)]) grown.at<uchar>(y, x) = 255;
+    }
   std::vector<std::vector<cv::Point>> blobs;
   cv::findContours(grown, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
@@ -143,7 +137,7 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
 
   Points outline;
   outline.reserve(largest->size());
-  for (const auto& p : *largest) outline.emplace_back(p.x * step + frame_box.x, p.y * step + frame_box.y);
+  for (const auto& p : *largest) outline.emplace_back((p.x + 0.5) / scale - 0.5 + box.x, (p.y + 0.5) / scale - 0.5 + box.y);
   if (arc_length(outline, true) <= 0.0) return out;
   out.points = spread_over_detours(points, outline);
   out.grown = added;
