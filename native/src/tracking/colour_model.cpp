@@ -131,7 +131,7 @@ LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
   for (auto& v : table_) v = std::clamp(v, -clip, clip);
 }
 
-float LogRatioTable::at(const cv::Vec3b& bgr) const { return table_[cell(bgr)]; }
+static_assert(LogRatioTable::kBins == kBins && LogRatioTable::kShift == kShift, "one colour binning");
 
 cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x,
                                  const cv::Mat& map_y) {

@@ -37,7 +37,11 @@ class LogRatioTable {
  public:
   LogRatioTable(const ColourModel& model, float clip);
   bool empty() const { return table_.empty(); }
-  float at(const cv::Vec3b& bgr) const;
+  // Inline: it runs once per sampled pixel.
+  float at(const cv::Vec3b& bgr) const {
+    return table_[static_cast<size_t>(((bgr[0] >> kShift) * kBins + (bgr[1] >> kShift)) * kBins + (bgr[2] >> kShift))];
+  }
+  static constexpr int kBins = 16, kShift = 4;  // bins per channel; 256 / kBins = 2^kShift
 
  private:
   std::vector<float> table_;
