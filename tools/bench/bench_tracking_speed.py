@@ -9,7 +9,9 @@ The 10 contours are tracked together with cmocap.track_contours (per-frame work 
 threads; decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
 the slow reference of one track_contour call per contour. The row "default, LK 21/30/400" is the default
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
-the same run. --set overrides TrackSettings fields of every mode (as in bench_tracking_davis.py).
+the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
+tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
+bench_tracking_davis.py).
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """
@@ -103,7 +105,11 @@ def main():
     fast.segment = False  # motion prediction + snake only (open contours always run this way)
     default = make_settings(cmocap, args.set)
     earlier = make_settings(cmocap, ["lk_window=21", "lk_iterations=30", "max_corners=400"] + args.set)
-    modes = (("default (segment)", default), ("default, LK 21/30/400", earlier), ("fast (no segment)", fast))
+    keys_only = make_settings(cmocap, ["grow_every_frame=0"] + args.set)
+    full_res = make_settings(cmocap, ["working_size=0"] + args.set)
+    modes = (("default (segment)", default), ("default, LK 21/30/400", earlier),
+             ("growth at keys only", keys_only), ("at 1920x1080 (no working size)", full_res),
+             ("fast (no segment)", fast))
 
     frames, outline = source_frames(args.frames, (1920, 1080))
     provider = cmocap.InMemoryFrames(frames)
@@ -119,7 +125,7 @@ def main():
             for name, s in modes:
                 t = track_seconds_per_frame(provider, starts, s, args.frames)
                 results[(name, threads)] = t
-                print(f"  track_contours, {name:22s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+                print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)
