@@ -34,15 +34,7 @@ struct DiscScene {
     m.at<double>(1, 2) += c.y - centre0.y;
     cv::Mat moved;
     cv::warpAffine(skin, moved, m, size, cv::INTER_LINEAR, cv::BORDER_REFLECT);
-    cv::Mat out = background.clone();
-    for (int y = 0; y < size.height; ++y)
-      for (int x = 0; x < size.width; ++x) {
-        const double alpha = std::clamp(radius + 0.5 - std::hypot(x - c.x, y - c.y), 0.0, 1.0);
-        cv::Vec3b& o = out.at<cv::Vec3b>(y, x);
-        const cv::Vec3b& s = moved.at<cv::Vec3b>(y, x);
-        for (int k = 0; k < 3; ++k) o[k] = cv::saturate_cast<uchar>(alpha * s[k] + (1.0 - alpha) * o[k]);
-      }
-    return out;
+    return tracking_scenes::paint_disc(background, moved, c.x, c.y, radius);
   }
 };
 

@@ -30,16 +30,9 @@ Points circle(glm::dvec2 c, double r, int n) {
 cv::Mat disc_frame(cv::Size size, glm::dvec2 centre, double radius, const cv::Mat& background, const cv::Mat& skin,
                    glm::dvec2 texture_shift) {
   const cv::Mat m = (cv::Mat_<double>(2, 3) << 1, 0, texture_shift.x, 0, 1, texture_shift.y);
-  cv::Mat moved, out = background.clone();
+  cv::Mat moved;
   cv::warpAffine(skin, moved, m, size, cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  for (int y = 0; y < size.height; ++y)
-    for (int x = 0; x < size.width; ++x) {
-      const double alpha = std::clamp(radius + 0.5 - std::hypot(x - centre.x, y - centre.y), 0.0, 1.0);
-      cv::Vec3b& o = out.at<cv::Vec3b>(y, x);
-      const cv::Vec3b& s = moved.at<cv::Vec3b>(y, x);
-      for (int k = 0; k < 3; ++k) o[k] = cv::saturate_cast<uchar>(alpha * s[k] + (1.0 - alpha) * o[k]);
-    }
-  return out;
+  return tracking_scenes::paint_disc(background, moved, centre.x, centre.y, radius);
 }
 
 }  // namespace

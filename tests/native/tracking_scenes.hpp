@@ -1,6 +1,8 @@
 #pragma once
 // Synthetic frames with known motion for the tracking tests.
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -18,6 +20,20 @@ inline cv::Mat texture(cv::Size size, cv::Scalar mean, double amplitude, int see
   cv::Mat img(size, CV_32FC3, mean);
   img += noise * amplitude;
   img.convertTo(out, CV_8UC3);
+  return out;
+}
+
+// `background` with a disc of `radius` px at (cx, cy) painted from `skin` (same size), its rim anti-aliased
+// over one px.
+inline cv::Mat paint_disc(const cv::Mat& background, const cv::Mat& skin, double cx, double cy, double radius) {
+  cv::Mat out = background.clone();
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      const double alpha = std::clamp(radius + 0.5 - std::hypot(x - cx, y - cy), 0.0, 1.0);
+      cv::Vec3b& o = out.at<cv::Vec3b>(y, x);
+      const cv::Vec3b& s = skin.at<cv::Vec3b>(y, x);
+      for (int k = 0; k < 3; ++k) o[k] = cv::saturate_cast<uchar>(alpha * s[k] + (1.0 - alpha) * o[k]);
+    }
   return out;
 }
 
