@@ -146,9 +146,12 @@ Units are pixels and iterations; defaults work on real 480p-1080p footage.)doc")
 Per-contour tracking settings: motion prediction (LK + RANSAC + local residual), appearance refinement of
 closed contours (GrabCut in a band, points assigned in order), then the snake (`snake_settings`).)doc")
       .def(py::init<>())
+      .def_readwrite("working_size", &TrackSettings::working_size,
+                     "Longer side of the image the contour is tracked on, px: larger frames are scaled down to it "
+                     "and every px setting is in its pixels (0: the clip's own pixels). Default 960.")
       .def_readwrite("predict_motion", &TrackSettings::predict_motion,
                      "Predict motion from Lucas-Kanade corners inside (closed) or near (open) the contour. Default True.")
-      .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 15.")
+      .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 11.")
       .def_readwrite("lk_levels", &TrackSettings::lk_levels, "LK pyramid levels. Default 3.")
       .def_readwrite("lk_iterations", &TrackSettings::lk_iterations, "LK iterations per pyramid level at most. Default 10.")
       .def_readwrite("lk_epsilon", &TrackSettings::lk_epsilon,
@@ -162,6 +165,17 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def_readwrite("local_radius", &TrackSettings::local_radius,
                      "Radius of the local per-part motion residual as a fraction of the contour's bounding-box "
                      "diagonal; 0 disables it. Default 0.2.")
+      .def_readwrite("grow_reach", &TrackSettings::grow_reach,
+                     "At start and key frames the region grows into neighbouring clearly object-coloured pixels up "
+                     "to this far beyond the contour, as a fraction of its bounding-box diagonal; 0 turns it off. "
+                     "Default 0.1.")
+      .def_readwrite("grow_threshold", &TrackSettings::grow_threshold,
+                     "Log-likelihood ratio (nats) by which a pixel's colour must favour the object to be grown into. "
+                     "Default 1.0.")
+      .def_readwrite("grow_min_area", &TrackSettings::grow_min_area,
+                     "Growth smaller than this fraction of the enclosed area leaves the contour as it is. Default 0.01.")
+      .def_readwrite("grow_every_frame", &TrackSettings::grow_every_frame,
+                     "Grow the same way after every frame's boundary search (with the key's colours). Default True.")
       .def_readwrite("segment", &TrackSettings::segment,
                      "Closed contours: refine onto the object by GrabCut in a band. Default True.")
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")

@@ -33,18 +33,19 @@ std::vector<int> closed_chain_labels(const cv::Mat& unary, double smoothness) {
   for (int a = 0; a < k_count; ++a)
     for (int b = 0; b < k_count; ++b) pair[static_cast<size_t>(a * k_count + b)] = smoothness * (a - b) * (a - b);
   std::vector<int> back(static_cast<size_t>(n * k_count));
-  std::vector<double> cost(static_cast<size_t>(k_count)), next(static_cast<size_t>(k_count));
+  std::vector<double> cost(static_cast<size_t>(k_count)), next(static_cast<size_t>(k_count)), sum(static_cast<size_t>(k_count));
   auto solve = [&](int first) {
     for (int a = 0; a < k_count; ++a) cost[a] = first < 0 || a == first ? unary.at<double>(0, a) : kInf;
     for (int i = 1; i < n; ++i) {
       const double* u = unary.ptr<double>(i);
       for (int b = 0; b < k_count; ++b) {
+        // The sums first (they vectorise; pair is symmetric), then the first minimum.
+        const double* to_b = &pair[static_cast<size_t>(b * k_count)];
+        for (int a = 0; a < k_count; ++a) sum[a] = cost[a] + to_b[a];
         double best = kInf;
         int arg = 0;
-        for (int a = 0; a < k_count; ++a) {
-          const double c = cost[a] + pair[static_cast<size_t>(a * k_count + b)];
-          if (c < best) best = c, arg = a;
-        }
+        for (int a = 0; a < k_count; ++a)
+          if (sum[a] < best) best = sum[a], arg = a;
         next[b] = best + u[b];
         back[static_cast<size_t>(i * k_count + b)] = arg;
       }
@@ -133,7 +134,7 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 namespace {
 
 // One search of +-range_px along the normals of `predicted` with the colour model `model`.
-BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
+BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
                            const TrackSettings& s, double range_px) {
   BoundarySearch out;
   out.points = predicted;
@@ -165,7 +166,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Co
     }
   }
   const cv::Mat image = bgr(box);
-  cv::Mat q = sample_outside_log_ratio(model, image, map_x, map_y, kLogRatioClip);
+  cv::Mat q = sample_outside_log_ratio(colours, image, map_x, map_y);
   // Samples off the frame carry no evidence (clamping would make the frame's edge look like the object's).
   cv::Mat off_frame(n, k_count, CV_8U, cv::Scalar(0));
   for (int i = 0; i < n; ++i)
@@ -241,13 +242,14 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   // by a few px only, which changes a 6-25 px band's colours little.
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
   const ColourModel model =
-      blend_outside(key_model, learn_colour_model(bgr, prior, kInset, kFreshNear, s.colour_band), s.background_update);
-  const BoundarySearch first = search_once(bgr, prior, model, s, s.search_range);
+      blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band), s.background_update);
+  const LogRatioTable colours(model, kLogRatioClip);
+  const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
   BoundarySearch out = first;
   for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, model, s, s.search_refine_range);
+    out = search_once(bgr, out.points, colours, s, s.search_refine_range);
   return out;
 }
 

@@ -15,7 +15,7 @@ namespace {
 constexpr int kBins = 16;                 // per channel: 4096 cells, enough samples per cell for a contour
 constexpr float kFloor = 1e-4f;           // probability floor: an unseen colour is not infinitely unlikely
 constexpr int kMinPixels = 32;
-constexpr double kMaxModelPixels = 40000.0;  // pixels of a box learned at full resolution
+constexpr double kMaxModelPixels = 10000.0;  // pixels of a box learned at full resolution
 
 
 cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
@@ -32,37 +32,72 @@ cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
 
 }  // namespace
 
+namespace {
+
+// The contour's box at the learning resolution: subsampled by an integer step (no colour mixing) when the box
+// is large, since histograms need no more pixels; `inside` is the contour's filled region there.
+struct LearningView {
+  cv::Mat image, inside;
+  std::vector<cv::Point> polyline;  // the contour in the view's pixels
+  int step = 1;
+  bool empty() const { return image.empty(); }
+};
+
+LearningView learning_view(const cv::Mat& bgr, const Points& points, double band_far) {
+  LearningView view;
+  const cv::Rect box = contour_box(points, band_far + 2.0, bgr.size());
+  if (box.width < 4 || box.height < 4) return view;
+  view.step = std::max(1, static_cast<int>(std::floor(std::sqrt(box.area() / kMaxModelPixels))));
+  Points local(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    local[i] = (points[i] - glm::dvec2(box.x, box.y)) / static_cast<double>(view.step);
+  if (view.step > 1)
+    cv::resize(bgr(box), view.image, cv::Size(box.width / view.step, box.height / view.step), 0, 0, cv::INTER_NEAREST);
+  else
+    view.image = bgr(box);
+  view.inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, view.image.cols, view.image.rows));
+  view.polyline = integer_polyline(local, {0, 0});
+  return view;
+}
+
+// Pixels `near`..`far` px outside the region (px of the full frame): the contour drawn with round-capped
+// lines as wide as the band's edges, which costs the band's area only (a dilation's grows with its radius).
+cv::Mat band_outside(const LearningView& view, double near, double far) {
+  const double step = static_cast<double>(view.step);
+  const auto width = [step](double r) { return std::max(1, static_cast<int>(std::lround(2.0 * r / step))); };
+  cv::Mat band = cv::Mat::zeros(view.inside.size(), CV_8U);
+  const std::vector<std::vector<cv::Point>> poly{view.polyline};
+  cv::polylines(band, poly, true, 255, width(far));
+  cv::polylines(band, poly, true, 0, width(near));
+  band.setTo(0, view.inside);
+  return band;
+}
+
+}  // namespace
+
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
                                double band_far) {
   ColourModel model;
-  const cv::Rect box = contour_box(points, band_far + 2.0, bgr.size());
-  if (box.width < 4 || box.height < 4) return model;
-  // Subsampled by an integer step (no colour mixing) when the box is large: histograms need no more pixels.
-  const int step = std::max(1, static_cast<int>(std::floor(std::sqrt(box.area() / kMaxModelPixels))));
-  Points local(points.size());
-  for (size_t i = 0; i < points.size(); ++i) local[i] = (points[i] - glm::dvec2(box.x, box.y)) / static_cast<double>(step);
-  cv::Mat image;
-  if (step > 1)
-    cv::resize(bgr(box), image, cv::Size(box.width / step, box.height / step), 0, 0, cv::INTER_NEAREST);
-  else
-    image = bgr(box);
-  const cv::Rect roi(0, 0, image.cols, image.rows);
-  const cv::Mat inside = contour_region_mask(local, true, 0.0, roi);
-  cv::Mat core, near, far;
-  if (inset > 0.0) cv::erode(inside, core, disc_element(inset / step)); else core = inside;
-  cv::dilate(inside, near, disc_element(band_near / step));
-  cv::dilate(inside, far, disc_element(band_far / step));
-  model.inside = normalised_histogram(image, core);
-  model.outside = normalised_histogram(image, far & ~near);
+  const LearningView view = learning_view(bgr, points, band_far);
+  if (view.empty()) return model;
+  cv::Mat core;
+  if (inset > 0.0) cv::erode(view.inside, core, disc_element(inset / view.step)); else core = view.inside;
+  model.inside = normalised_histogram(view.image, core);
+  model.outside = normalised_histogram(view.image, band_outside(view, band_near, band_far));
   if (model.empty()) model = ColourModel{};
   return model;
 }
 
-ColourModel blend_outside(const ColourModel& model, const ColourModel& fresh, double weight) {
-  if (fresh.empty() || model.empty()) return model;
+cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far) {
+  const LearningView view = learning_view(bgr, points, band_far);
+  return view.empty() ? cv::Mat() : normalised_histogram(view.image, band_outside(view, band_near, band_far));
+}
+
+ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight) {
+  if (fresh_outside.empty() || model.empty()) return model;
   const double w = std::clamp(weight, 0.0, 1.0);
   ColourModel out{model.inside, cv::Mat()};
-  cv::addWeighted(model.outside, 1.0 - w, fresh.outside, w, 0.0, out.outside);
+  cv::addWeighted(model.outside, 1.0 - w, fresh_outside, w, 0.0, out.outside);
   return out;
 }
 
@@ -73,7 +108,11 @@ std::vector<float> ratio_table(const ColourModel& model) {
   std::vector<float> table(static_cast<size_t>(kBins * kBins * kBins));
   const float* in = model.inside.ptr<float>();
   const float* bg = model.outside.ptr<float>();
-  for (size_t k = 0; k < table.size(); ++k) table[k] = std::log((bg[k] + kFloor) / (in[k] + kFloor));
+  for (size_t k = 0; k < table.size(); ++k) {
+    const float r = std::log((bg[k] + kFloor) / (in[k] + kFloor));
+    // Equal shares normalised from different pixel counts differ by float rounding: that is no evidence.
+    table[k] = std::abs(r) < 1e-5f ? 0.0f : r;
+  }
   return table;
 }
 
@@ -86,16 +125,20 @@ inline size_t cell(const cv::Vec3b& c) {
 
 }  // namespace
 
-cv::Mat sample_outside_log_ratio(const ColourModel& model, const cv::Mat& bgr, const cv::Mat& map_x,
-                                 const cv::Mat& map_y, float clip) {
+LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
+  if (model.empty()) return;
+  table_ = ratio_table(model);
+  for (auto& v : table_) v = std::clamp(v, -clip, clip);
+}
+
+static_assert(LogRatioTable::kBins == kBins && LogRatioTable::kShift == kShift, "one colour binning");
+
+cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x,
+                                 const cv::Mat& map_y) {
   cv::Mat out(map_x.size(), CV_32F, cv::Scalar(0.0f));
-  if (model.empty() || bgr.empty()) return out;
-  std::vector<float> table = ratio_table(model);
-  for (auto& v : table) v = std::clamp(v, -clip, clip);
+  if (table.empty() || bgr.empty()) return out;
   const int w = bgr.cols, h = bgr.rows;
-  auto at = [&](int x, int y) {
-    return table[cell(bgr.at<cv::Vec3b>(std::clamp(y, 0, h - 1), std::clamp(x, 0, w - 1)))];
-  };
+  auto at = [&](int x, int y) { return table.at(bgr.at<cv::Vec3b>(std::clamp(y, 0, h - 1), std::clamp(x, 0, w - 1))); };
   for (int r = 0; r < out.rows; ++r)
     for (int c = 0; c < out.cols; ++c) {
       const float x = std::clamp(map_x.at<float>(r, c), 0.0f, static_cast<float>(w - 1));

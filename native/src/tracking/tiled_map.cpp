@@ -15,10 +15,14 @@ TiledMap::TiledMap(cv::Mat grey, int channels, int margin, Compute compute, int 
       tiles_y_((grey_.rows + tile_ - 1) / tile_),
       compute_(std::move(compute)),
       tiles_(static_cast<size_t>(tiles_x_) * static_cast<size_t>(tiles_y_)),
-      once_(new std::once_flag[tiles_.size()]) {}
+      once_(new std::once_flag[tiles_.size()]),
+      ready_(new std::atomic<bool>[tiles_.size()]) {
+  for (size_t k = 0; k < tiles_.size(); ++k) ready_[k].store(false, std::memory_order_relaxed);
+}
 
 const cv::Mat& TiledMap::tile(int tx, int ty) const {
   const size_t k = static_cast<size_t>(ty) * static_cast<size_t>(tiles_x_) + static_cast<size_t>(tx);
+  if (ready_[k].load(std::memory_order_acquire)) return tiles_[k];
   std::call_once(once_[k], [&] {
     const cv::Rect frame(0, 0, grey_.cols, grey_.rows);
     const cv::Rect inner = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & frame;
@@ -31,6 +35,7 @@ const cv::Mat& TiledMap::tile(int tx, int ty) const {
     compute_(cut, inner - padded.tl(), out);
     CV_Assert(out.size() == inner.size() && out.type() == CV_32FC(channels_));
     tiles_[k] = out;
+    ready_[k].store(true, std::memory_order_release);
   });
   return tiles_[k];
 }
@@ -38,6 +43,24 @@ const cv::Mat& TiledMap::tile(int tx, int ty) const {
 float TiledMap::at(int x, int y, int c) const {
   const cv::Mat& t = tile(x / tile_, y / tile_);
   return t.ptr<float>(y % tile_)[(x % tile_) * channels_ + c];
+}
+
+const float* TiledMap::pixel(int x, int y) const {
+  const int tx = x / tile_, ty = y / tile_;
+  return tile(tx, ty).ptr<float>(y - ty * tile_) + (x - tx * tile_) * channels_;
+}
+
+void TiledMap::bilinear(double x, double y, float* out) const {
+  const double cx = std::clamp(x, 0.0, grey_.cols - 1.0), cy = std::clamp(y, 0.0, grey_.rows - 1.0);
+  const int x0 = static_cast<int>(cx), y0 = static_cast<int>(cy);
+  const int x1 = std::min(x0 + 1, grey_.cols - 1), y1 = std::min(y0 + 1, grey_.rows - 1);
+  const double ax = cx - x0, ay = cy - y0;
+  const float *p00 = pixel(x0, y0), *p10 = pixel(x1, y0), *p01 = pixel(x0, y1), *p11 = pixel(x1, y1);
+  for (int c = 0; c < channels_; ++c) {
+    const double top = (1 - ax) * p00[c] + ax * p10[c];
+    const double bottom = (1 - ax) * p01[c] + ax * p11[c];
+    out[c] = static_cast<float>((1 - ay) * top + ay * bottom);
+  }
 }
 
 float TiledMap::bilinear(double x, double y, int c) const {
@@ -50,10 +73,12 @@ float TiledMap::bilinear(double x, double y, int c) const {
   return static_cast<float>((1 - ay) * top + ay * bottom);
 }
 
-void TiledMap::for_each_tile(cv::Rect box, const std::function<void(const cv::Mat&, cv::Rect)>& visit) const {
+void TiledMap::for_each_tile(cv::Rect box, const std::function<void(const cv::Mat&, cv::Rect)>& visit,
+                             const std::function<bool(cv::Rect)>& wanted) const {
   for (int ty = box.y / tile_; ty <= (box.br().y - 1) / tile_; ++ty)
     for (int tx = box.x / tile_; tx <= (box.br().x - 1) / tile_; ++tx) {
       const cv::Rect part = cv::Rect(tx * tile_, ty * tile_, tile_, tile_) & box;
+      if (wanted && !wanted(part)) continue;
       visit(tile(tx, ty)(part - cv::Point(tx * tile_, ty * tile_)), part);
     }
 }

@@ -4,6 +4,7 @@
 // GrabCut's mixtures with a graph cut.
 
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "cmocap/contours/contour.hpp"
 
@@ -22,15 +23,34 @@ struct ColourModel {
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
                                double band_far);
 
-// The model with its outside histogram blended towards `fresh`'s: (1 - weight) * model + weight * fresh, so
-// that background appearing later (the object moved on) is known. weight in [0, 1].
-ColourModel blend_outside(const ColourModel& model, const ColourModel& fresh, double weight);
+// The outside histogram alone (as learn_colour_model's), for relearning the surroundings each frame; empty
+// when the band has too few pixels.
+cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far);
 
-// outside_log_ratio (below), clipped to +-clip, interpolated bilinearly at the positions (map_x, map_y)
-// (CV_32F, any shape, pixel coordinates of `bgr`, clamped to the image): the same as sampling the whole map,
-// at the cost of the samples only.
-cv::Mat sample_outside_log_ratio(const ColourModel& model, const cv::Mat& bgr, const cv::Mat& map_x, const cv::Mat& map_y,
-                                 float clip);
+// The model with its outside histogram blended towards `fresh_outside`: (1 - weight) * model + weight * fresh,
+// so that background appearing later (the object moved on) is known. weight in [0, 1].
+ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight);
+
+// The model's log ratio per colour cell (outside_log_ratio's values), clipped to +-clip: made once, sampled
+// by many searches.
+class LogRatioTable {
+ public:
+  LogRatioTable(const ColourModel& model, float clip);
+  bool empty() const { return table_.empty(); }
+  // Inline: it runs once per sampled pixel.
+  float at(const cv::Vec3b& bgr) const {
+    return table_[static_cast<size_t>(((bgr[0] >> kShift) * kBins + (bgr[1] >> kShift)) * kBins + (bgr[2] >> kShift))];
+  }
+  static constexpr int kBins = 16, kShift = 4;  // bins per channel; 256 / kBins = 2^kShift
+
+ private:
+  std::vector<float> table_;
+};
+
+// The table's log ratio interpolated bilinearly at the positions (map_x, map_y) (CV_32F, any shape, pixel
+// coordinates of `bgr`, clamped to the image): the same as sampling outside_log_ratio's whole map (clipped),
+// at the cost of the samples only. Zero everywhere for an empty model.
+cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x, const cv::Mat& map_y);
 
 // log(P(colour | outside) / P(colour | inside)) for each pixel of the BGR image `bgr` (CV_32F, same size):
 // positive where a pixel looks like the surroundings, negative where it looks like the object.

@@ -43,13 +43,19 @@ struct SnakeSettings {
 
 // What is done per frame: motion prediction, appearance refinement (closed contours), then the snake.
 struct TrackSettings {
+  // The longer side of the image the contour is tracked on, px: larger frames are scaled down to it (by area
+  // averaging), smaller ones are used as they are; 0 always uses the clip's own pixels. Every px setting
+  // below is in pixels of that image, so they mean the same share of the subject at any resolution (the
+  // defaults were tuned at 854x480); it also bounds the per-pixel work. Results come in clip pixels.
+  int working_size = 960;
   // Predict motion from pyramidal Lucas-Kanade on corners inside a closed contour (near an open one),
-  // forward-backward checked, fitted with a RANSAC homography (similarity when few corners) plus a local
-  // per-part residual.
-  // The LK settings are cheap ones (a 15 px window, 10 iterations, 200 corners: half the cost of 21 / 30 / 400
-  // at 1080p): the boundary search then restores precision; measured as accurate on DAVIS (docs/benchmarks.md).
+  // forward-backward checked, fitted with a robust homography (RHO; similarity when few corners) plus a
+  // local per-part residual.
+  // The LK settings are cheap ones (an 11 px window, 10 iterations, 200 corners: a quarter of the cost of
+  // 21 / 30 / 400): the boundary search then restores precision; measured as accurate on DAVIS forwards,
+  // backwards and subsampled (docs/benchmarks.md).
   bool predict_motion = true;
-  int lk_window = 15;            // LK window side, px
+  int lk_window = 11;            // LK window side, px
   int lk_levels = 3;             // LK pyramid levels above the frame, count
   int lk_iterations = 10;        // LK iterations per pyramid level at most, count
   double lk_epsilon = 0.01;      // LK stops on a level once an update moves the corner less than this, px
@@ -91,6 +97,18 @@ struct TrackSettings {
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
   double background_update = 0.5;
+  // At a start or key frame, the contour's region grows into neighbouring pixels whose colour is much more
+  // the object's than the surroundings' (log ratio below -grow_threshold, nats), up to grow_reach (fraction
+  // of the contour's bounding-box diagonal, dimensionless) beyond it: parts a key left out (a leg lost
+  // before it) are tracked again. Only when that adds at least grow_min_area of the enclosed area
+  // (dimensionless) do the points next to each grown part spread along it (the others stay); at a start or key
+  // frame the colours are then learned again from the grown contour.
+  // grow_reach 0 turns it off. The key itself is returned as given. grow_every_frame: the same after each
+  // frame's boundary search (with the key's colours), so that a part the search cut off comes back.
+  double grow_reach = 0.1;
+  double grow_threshold = 1.0;
+  double grow_min_area = 0.01;
+  bool grow_every_frame = true;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
   // Boxes larger than this are segmented downscaled to this many pixels (bounds the cost at high resolution);

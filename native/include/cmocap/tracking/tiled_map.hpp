@@ -4,6 +4,7 @@
 // that touch the same tiles share them. Values equal those of the map computed on the whole frame.
 // Thread-safe: several contours may read and fill one map at once.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -27,11 +28,15 @@ class TiledMap {
   float at(int x, int y, int c) const;
   // Bilinear interpolation of channel `c` at image point (x, y) (pixel centres at integers), clamped to the frame.
   float bilinear(double x, double y, int c) const;
+  // The same for every channel at once, into out[0 .. channels) (one tile lookup per pixel, not per channel).
+  void bilinear(double x, double y, float* out) const;
   // Copies channel `c` of the pixels `box` (inside the frame) into `out` (CV_32F, resized as needed).
   void copy(cv::Rect box, int c, cv::Mat& out) const;
   // Calls visit(values, part) for each tile meeting `box` (inside the frame): `part` the image pixels of the
   // tile inside the box, `values` (CV_32FC(channels)) the map on exactly those pixels.
-  void for_each_tile(cv::Rect box, const std::function<void(const cv::Mat& values, cv::Rect part)>& visit) const;
+  // With `wanted`, tiles whose part it rejects are skipped (and not computed).
+  void for_each_tile(cv::Rect box, const std::function<void(const cv::Mat& values, cv::Rect part)>& visit,
+                     const std::function<bool(cv::Rect part)>& wanted = {}) const;
 
   cv::Size size() const { return grey_.size(); }
   int channels() const { return channels_; }
@@ -40,12 +45,15 @@ class TiledMap {
 
  private:
   const cv::Mat& tile(int tx, int ty) const;
+  const float* pixel(int x, int y) const;  // the channels of pixel (x, y), inside the frame
 
   cv::Mat grey_;
   int channels_, margin_, tile_, tiles_x_, tiles_y_;
   Compute compute_;
   mutable std::vector<cv::Mat> tiles_;
   mutable std::unique_ptr<std::once_flag[]> once_;
+  // Set once a tile is computed: the fast path of every read (std::call_once costs more than a sample).
+  mutable std::unique_ptr<std::atomic<bool>[]> ready_;
 };
 
 }  // namespace cmocap
