@@ -181,7 +181,8 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")
       .def_readwrite("grabcut_iterations", &TrackSettings::grabcut_iterations, "GrabCut iterations. Default 2.")
       .def_readwrite("segment_max_pixels", &TrackSettings::segment_max_pixels,
-                     "Boxes larger than this are segmented downscaled to this many pixels; 0 never. Default 150000.")
+                     "Boxes larger than this are segmented (GrabCut) and grown downscaled to this many pixels; 0 never. "
+                     "Default 150000.")
       .def_readwrite("spacing_weight", &TrackSettings::spacing_weight,
                      "Keeping predicted spacing vs staying near the prediction when assigning points, "
                      "dimensionless. Default 0.5.")

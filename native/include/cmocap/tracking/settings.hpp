@@ -111,8 +111,8 @@ struct TrackSettings {
   bool grow_every_frame = true;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
-  // Boxes larger than this are segmented downscaled to this many pixels (bounds the cost at high resolution);
-  // 0 never downscales. Pixels.
+  // Boxes larger than this are segmented (GrabCut) and grown (region growth) downscaled to this many pixels
+  // (bounds the cost at high resolution); 0 never downscales. Pixels.
   double segment_max_pixels = 150000.0;
   // Weight of keeping the target neighbour distance against staying near the predicted point when assigning
   // points to the segmented boundary, dimensionless (1: a px of stretch costs as much as a px of distance).
