@@ -30,7 +30,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
   if (run.closed && run.settings.segment && !run.settings.graph_cut) {
     // Parts the given contour left out, found by its own colours; then the colours of what it now encloses.
-    const Growth g = grow_region(frame.bgr(), points, run.model.colours, run.settings);
+    const Growth g = grow_region(frame.bgr(), points, run.model.object_ratio, run.settings);
     if (g.grown > 0.0) {
       run.current = g.points;
       run.model = learn_appearance(frame.bgr(), g.points, run.settings);
@@ -61,7 +61,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
-    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, run.model.colours, s).points;
+    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, run.model.object_ratio, s).points;
   }
 
   // 3. The snake, on the frame's shared edge map.

@@ -70,8 +70,13 @@ Points spread_over_detours(const Points& points, Points outline) {
 }  // namespace
 
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& s) {
+  if (model.empty()) return {points, 0.0};
+  return grow_region(bgr, points, LogRatioTable(model, std::numeric_limits<float>::max()), s);
+}
+
+Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable& colours, const TrackSettings& s) {
   Growth out{points, 0.0};
-  if (model.empty() || points.size() < 3 || !(s.grow_reach > 0.0)) return out;
+  if (colours.empty() || points.size() < 3 || !(s.grow_reach > 0.0)) return out;
   glm::dvec2 lo = points[0], hi = points[0];
   for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double reach = s.grow_reach * glm::length(hi - lo);
@@ -96,7 +101,6 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
   // Within the reach: the region and a round-capped band along its outline (a dilation by a disc of that
   // radius at the cost of the band's area); object-coloured pixels there, the log ratio looked up only there.
   const cv::Mat near = contour_region_mask(local, true, reach * scale, cv::Rect(0, 0, image.cols, image.rows));
-  const LogRatioTable colours(model, std::numeric_limits<float>::max());
   const float threshold = static_cast<float>(-s.grow_threshold);
   cv::Mat candidate(inside.size(), CV_8U);
   for (int y = 0; y < inside.rows; ++y) {

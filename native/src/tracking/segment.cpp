@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -80,6 +81,7 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
   AppearanceModel model;
   if (!s.graph_cut) {
     model.colours = learn_boundary_colours(bgr, points, s);
+    model.object_ratio = LogRatioTable(model.colours, std::numeric_limits<float>::max());
     return model;
   }
   const cv::Rect box = contour_box(points, 4.0, bgr.size());

@@ -35,6 +35,7 @@ ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside
 // by many searches.
 class LogRatioTable {
  public:
+  LogRatioTable() = default;  // empty
   LogRatioTable(const ColourModel& model, float clip);
   bool empty() const { return table_.empty(); }
   // Inline: it runs once per sampled pixel.

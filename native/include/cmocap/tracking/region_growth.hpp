@@ -26,5 +26,7 @@ struct Growth {
 // there), and the others stay where they are. Boxes over 40,000 pixels are grown on every second (third, ...)
 // pixel, so that the cost per frame stays bounded at any contour size.
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& settings);
+// The same with the model's unclipped log-ratio table made beforehand (once per key, not per frame).
+Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable& object_ratio, const TrackSettings& settings);
 
 }  // namespace cmocap
