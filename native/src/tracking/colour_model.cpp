@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/vec2.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -12,7 +13,7 @@ namespace cmocap {
 
 namespace {
 
-constexpr int kBins = 16;                 // per channel: 4096 cells, enough samples per cell for a contour
+constexpr int kBins = LogRatioTable::kBins;  // per channel: 4096 cells, enough samples per cell for a contour
 constexpr float kFloor = 1e-4f;           // probability floor: an unseen colour is not infinitely unlikely
 constexpr int kMinPixels = 32;
 constexpr double kMaxModelPixels = 10000.0;  // pixels of a box learned at full resolution
@@ -116,12 +117,6 @@ std::vector<float> ratio_table(const ColourModel& model) {
   return table;
 }
 
-constexpr int kShift = 4;  // 256 / kBins = 2^4
-static_assert((256 >> kShift) == kBins, "bins must match the shift");
-
-inline size_t cell(const cv::Vec3b& c) {
-  return static_cast<size_t>(((c[0] >> kShift) * kBins + (c[1] >> kShift)) * kBins + (c[2] >> kShift));
-}
 
 }  // namespace
 
@@ -131,7 +126,6 @@ LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
   for (auto& v : table_) v = std::clamp(v, -clip, clip);
 }
 
-static_assert(LogRatioTable::kBins == kBins && LogRatioTable::kShift == kShift, "one colour binning");
 
 cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x,
                                  const cv::Mat& map_y) {
@@ -154,11 +148,11 @@ cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr,
 cv::Mat outside_log_ratio(const ColourModel& model, const cv::Mat& bgr) {
   cv::Mat out(bgr.size(), CV_32F, cv::Scalar(0.0f));
   if (model.empty()) return out;
-  const std::vector<float> table = ratio_table(model);
+  const LogRatioTable table(model, std::numeric_limits<float>::max());
   for (int y = 0; y < bgr.rows; ++y) {
     const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(y);
     float* o = out.ptr<float>(y);
-    for (int x = 0; x < bgr.cols; ++x) o[x] = table[cell(row[x])];
+    for (int x = 0; x < bgr.cols; ++x) o[x] = table.at(row[x]);
   }
   return out;
 }

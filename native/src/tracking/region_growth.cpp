@@ -85,15 +85,10 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   if (box.width < 4 || box.height < 4) return out;
   // Large boxes are worked on downscaled to at most settings.segment_max_pixels (nearest pixels: real
   // colours, as the colour model was learned): a part is found to a fraction of the box, at a bounded cost.
-  double scale = 1.0;
-  cv::Mat image = bgr(box);
-  if (s.segment_max_pixels > 0.0 && box.area() > s.segment_max_pixels) {
-    scale = std::sqrt(s.segment_max_pixels / box.area());
-    cv::resize(bgr(box), image, cv::Size(), scale, scale, cv::INTER_NEAREST);
-    scale = static_cast<double>(image.cols) / box.width;
-  }
-  Points local(points.size());
-  for (size_t i = 0; i < points.size(); ++i) local[i] = (points[i] - glm::dvec2(box.x, box.y) + 0.5) * scale - 0.5;
+  const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels, cv::INTER_NEAREST);
+  const cv::Mat& image = ws.image;
+  const double scale = ws.scale;
+  const Points local = ws.to_local(points);
   const cv::Mat inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, image.cols, image.rows));
   const double area = cv::countNonZero(inside);
   if (area < 16.0) return out;
@@ -119,15 +114,18 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   cv::Mat labels;
   cv::connectedComponents(candidate, labels, 8, CV_32S);
   std::vector<char> touches(inside.total() + 1, 0);
-  for (int y = 0; y < inside.rows; ++y)
+  for (int y = 0; y < inside.rows; ++y) {
+    const uchar* in = inside.ptr<uchar>(y);
+    const int* l = labels.ptr<int>(y);
     for (int x = 0; x < inside.cols; ++x)
-      if (inside.at<uchar>(y, x)) touches[static_cast<size_t>(labels.at<int>(y, x))] = 1;
-  cv::Mat grown = cv::Mat::zeros(inside.size(), CV_8U);
-  for (int y = 0; y < grown.rows; ++y)
-    for (int x = 0; x < grown.cols; ++x) {
-      const int l = labels.at<int>(y, x);
-      if (l > 0 && touches[static_cast<size_t>(l)]) grown.at<uchar>(y, x) = 255;
-    }
+      if (in[x]) touches[static_cast<size_t>(l[x])] = 1;
+  }
+  cv::Mat grown(inside.size(), CV_8U);
+  for (int y = 0; y < grown.rows; ++y) {
+    const int* l = labels.ptr<int>(y);
+    uchar* g = grown.ptr<uchar>(y);
+    for (int x = 0; x < grown.cols; ++x) g[x] = l[x] > 0 && touches[static_cast<size_t>(l[x])] ? 255 : 0;
+  }
   std::vector<std::vector<cv::Point>> blobs;
   cv::findContours(grown, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
@@ -141,7 +139,7 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
 
   Points outline;
   outline.reserve(largest->size());
-  for (const auto& p : *largest) outline.emplace_back((p.x + 0.5) / scale - 0.5 + box.x, (p.y + 0.5) / scale - 0.5 + box.y);
+  for (const auto& p : *largest) outline.push_back(ws.to_image(p));
   if (arc_length(outline, true) <= 0.0) return out;
   out.points = spread_over_detours(points, outline);
   out.grown = added;

@@ -37,6 +37,23 @@ cv::Mat contour_region_mask(const Points& points, bool closed, double band, cv::
   return mask;
 }
 
+Points Workspace::to_local(const Points& points) const {
+  Points out(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+    out[i] = {(points[i].x - origin.x + 0.5) * scale - 0.5, (points[i].y - origin.y + 0.5) * scale - 0.5};
+  return out;
+}
+
+Workspace make_workspace(const cv::Mat& bgr, cv::Rect box, double max_pixels, int interpolation) {
+  Workspace ws{bgr(box), cv::Point2d(box.x, box.y), 1.0};
+  if (max_pixels > 0.0 && box.area() > max_pixels) {
+    ws.scale = std::sqrt(max_pixels / box.area());
+    cv::resize(bgr(box), ws.image, cv::Size(), ws.scale, ws.scale, interpolation);
+    ws.scale = static_cast<double>(ws.image.cols) / box.width;
+  }
+  return ws;
+}
+
 cv::Mat disc_element(double radius) {
   const int r = std::max(1, static_cast<int>(std::lround(radius)));
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));

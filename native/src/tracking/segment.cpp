@@ -49,32 +49,6 @@ bool learn_models(const cv::Mat& image, const cv::Mat& labels, cv::Mat& backgrou
   return true;
 }
 
-// The box of the frame being segmented, possibly downscaled, with the mapping of pixel centres both ways.
-struct Workspace {
-  cv::Mat image;
-  cv::Point2d origin;
-  double scale = 1.0;
-  Points to_local(const Points& points) const {
-    Points out(points.size());
-    for (size_t i = 0; i < points.size(); ++i)
-      out[i] = {(points[i].x - origin.x + 0.5) * scale - 0.5, (points[i].y - origin.y + 0.5) * scale - 0.5};
-    return out;
-  }
-  glm::dvec2 to_image(cv::Point p) const {
-    return {(p.x + 0.5) / scale - 0.5 + origin.x, (p.y + 0.5) / scale - 0.5 + origin.y};
-  }
-};
-
-Workspace make_workspace(const cv::Mat& bgr, cv::Rect box, double max_pixels) {
-  Workspace ws{bgr(box), cv::Point2d(box.x, box.y), 1.0};
-  if (max_pixels > 0.0 && box.area() > max_pixels) {
-    ws.scale = std::sqrt(max_pixels / box.area());
-    cv::resize(bgr(box), ws.image, cv::Size(), ws.scale, ws.scale, cv::INTER_AREA);
-    ws.scale = static_cast<double>(ws.image.cols) / box.width;
-  }
-  return ws;
-}
-
 }  // namespace
 
 AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
@@ -86,7 +60,7 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
   }
   const cv::Rect box = contour_box(points, 4.0, bgr.size());
   if (box.width < 8 || box.height < 8) return model;
-  const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels);
+  const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels, cv::INTER_AREA);
   const cv::Rect roi(0, 0, ws.image.cols, ws.image.rows);
   cv::Mat inside;
   cv::erode(filled(ws.to_local(points), roi), inside, disc_element(1.0));  // boundary pixels mix both colours
@@ -110,7 +84,7 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
   if (box.width < 8 || box.height < 8) return out;
   // Large boxes (high resolution, big subjects) are segmented at reduced resolution: the boundary is then
   // found to a fraction of the box, which is all the assignment needs, at a bounded cost.
-  const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels);
+  const Workspace ws = make_workspace(bgr, box, s.segment_max_pixels, cv::INTER_AREA);
   const Points local = ws.to_local(predicted);
   const double band = std::max(1.0, band_px * ws.scale);
   const cv::Rect roi(0, 0, ws.image.cols, ws.image.rows);

@@ -64,12 +64,6 @@ void Sweep::restart(size_t i, const Points& points) {
   restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(points));
 }
 
-TrackedFrame Sweep::in_clip(size_t i, TrackedFrame working) const {
-  if (scale_[i].identity()) return working;
-  working.points = scale_[i].to_clip(working.points);
-  working.outside = outside_image(working.points, clip_size_);
-  return working;
-}
 
 void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
                            std::vector<std::vector<cv::Point2f>>& corners) {
@@ -132,7 +126,8 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       restart_run(runs_[i], *b, scale_[i].to_working(anchor->second));
       out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, clip_size_)};
     } else {
-      out[i] = in_clip(i, step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners[i] : nullptr));
+      out[i] = in_clip(scale_[i], step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners[i] : nullptr),
+                       clip_size_);
     }
   });
   frame_ = to;

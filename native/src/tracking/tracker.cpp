@@ -16,6 +16,13 @@ std::vector<bool> outside_image(const Points& points, cv::Size size) {
   return out;
 }
 
+TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size clip) {
+  if (scale.identity()) return working;
+  working.points = scale.to_clip(working.points);
+  working.outside = outside_image(working.points, clip);
+  return working;
+}
+
 TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& at_from, const Points& before,
                         bool closed, const TrackSettings& settings) {
   for (const auto& [index, what] : {std::pair{from, "from"}, std::pair{to, "to"}})
@@ -36,10 +43,7 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
   ContourRun run(closed, settings);
   restart_run(run, a, scale.to_working(at_from));
   run.before = scale.to_working(before);
-  TrackedFrame out = step_run(run, a, b);
-  out.points = scale.to_clip(out.points);
-  out.outside = outside_image(out.points, frames.frame_size());
-  return out;
+  return in_clip(scale, step_run(run, a, b), frames.frame_size());
 }
 
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,

@@ -43,6 +43,7 @@ class LogRatioTable {
     return table_[static_cast<size_t>(((bgr[0] >> kShift) * kBins + (bgr[1] >> kShift)) * kBins + (bgr[2] >> kShift))];
   }
   static constexpr int kBins = 16, kShift = 4;  // bins per channel; 256 / kBins = 2^kShift
+  static_assert((256 >> kShift) == kBins, "bins must match the shift");
 
  private:
   std::vector<float> table_;

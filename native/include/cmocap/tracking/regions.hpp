@@ -18,6 +18,20 @@ std::vector<cv::Point> integer_polyline(const Points& points, cv::Point offset);
 // of the polyline (open contours: the band only).
 cv::Mat contour_region_mask(const Points& points, bool closed, double band, cv::Rect roi);
 
+// A box of a frame, downscaled when it has more than `max_pixels` (0: never), with the mapping of pixel
+// centres between frame and box pixels both ways: bounds the cost of per-pixel work on large regions.
+struct Workspace {
+  cv::Mat image;
+  cv::Point2d origin;
+  double scale = 1.0;  // box px per frame px
+  Points to_local(const Points& points) const;
+  glm::dvec2 to_image(cv::Point p) const {
+    return {(p.x + 0.5) / scale - 0.5 + origin.x, (p.y + 0.5) / scale - 0.5 + origin.y};
+  }
+};
+// `interpolation`: cv::INTER_AREA (averaged colours) or cv::INTER_NEAREST (real colours, for colour models).
+Workspace make_workspace(const cv::Mat& bgr, cv::Rect box, double max_pixels, int interpolation);
+
 // Elliptic structuring element of radius `radius` px (rounded, at least 1) for erosion and dilation.
 cv::Mat disc_element(double radius);
 

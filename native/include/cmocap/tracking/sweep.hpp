@@ -45,7 +45,6 @@ class Sweep {
   // The frame-level work of one scale's stepping legs from frame a to b: pyramids, corners, LK batches.
   void prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
                       std::vector<std::vector<cv::Point2f>>& corners);
-  TrackedFrame in_clip(size_t i, TrackedFrame working) const;  // a result converted to clip pixels
 
   int dir_, frame_, end_;
   cv::Size clip_size_;

@@ -8,6 +8,7 @@
 #include "cmocap/contours/contour.hpp"
 #include "cmocap/images/frames.hpp"
 #include "cmocap/tracking/settings.hpp"
+#include "cmocap/tracking/working_scale.hpp"
 
 namespace cmocap {
 
@@ -36,5 +37,8 @@ std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end,
 
 // The flags of TrackedFrame::outside for an image of `size`.
 std::vector<bool> outside_image(const Points& points, cv::Size size);
+
+// A result tracked at the working scale, in the pixels of a clip of size `clip` (points and outside flags).
+TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size clip);
 
 }  // namespace cmocap
