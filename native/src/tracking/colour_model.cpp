@@ -18,7 +18,6 @@ constexpr float kFloor = 1e-4f;           // probability floor: an unseen colour
 constexpr int kMinPixels = 32;
 constexpr double kMaxModelPixels = 10000.0;  // pixels of a box learned at full resolution
 
-
 cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
   if (cv::countNonZero(mask) < kMinPixels) return {};
   const int channels[] = {0, 1, 2};
@@ -30,10 +29,6 @@ cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
   hist /= cv::sum(hist)[0];
   return hist;
 }
-
-}  // namespace
-
-namespace {
 
 // The contour's box at the learning resolution: subsampled by an integer step (no colour mixing) when the box
 // is large, since histograms need no more pixels; `inside` is the contour's filled region there.
