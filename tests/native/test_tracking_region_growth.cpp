@@ -125,6 +125,19 @@ TEST(RegionGrowth, LeavesAContourOnItsWholeObjectAsItIs) {
   expect_no_growth({170, 160, 60});  // no leg: the bar is background
 }
 
+TEST(RegionGrowth, LeavesOutALookAlikeApartFromTheRegion) {
+  // A patch of the body's colours within the reach, 8 px below the body (not touching it): not grown into.
+  cv::Mat image = scene({170, 160, 60});
+  const cv::Mat skin = tracking_scenes::texture(image.size(), {40, 70, 190}, 60.0, 4);
+  const cv::Rect patch(100, 138, 40, 20);
+  skin(patch).copyTo(image(patch));
+  const Points start = ellipse(80);
+  const cmocap::TrackSettings s = reaching(0.5);
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  EXPECT_EQ(g.grown, 0.0);
+  for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(g.points[i], start[i]);
+}
+
 TEST(RegionGrowth, TrackingFromAContourThatMissedTheLegFindsIt) {
   const cv::Mat image = scene({40, 70, 190});
   cmocap::InMemoryFrames frames({image, image, image});

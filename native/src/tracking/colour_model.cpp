@@ -121,6 +121,12 @@ LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
   for (auto& v : table_) v = std::clamp(v, -clip, clip);
 }
 
+std::vector<uchar> LogRatioTable::below(float threshold) const {
+  std::vector<uchar> out(table_.size());
+  for (size_t k = 0; k < table_.size(); ++k) out[k] = table_[k] < threshold ? 255 : 0;
+  return out;
+}
+
 
 cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x,
                                  const cv::Mat& map_y) {

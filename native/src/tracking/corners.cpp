@@ -42,10 +42,10 @@ std::vector<cv::Point2f> select_corners(const TiledMap& strength, cv::Rect roi, 
       const uchar* m = mask.ptr<uchar>(ry) + rx;
       const bool row_inside = ry > 0 && ry + 1 < roi.height;
       for (int x = 0; x < part.width; ++x) {
-        if (!m[x]) continue;
-        best = std::max(best, v[2 * x]);
-        if (row_inside && v[2 * x + 1] != 0.0f && v[2 * x] > 0.0f && rx + x > 0 && rx + x + 1 < roi.width)
-          candidates.push_back({v[2 * x], rx + x, ry});
+        const float value = m[x] ? v[2 * x] : 0.0f;  // no branch on the mask: most pixels are no candidates
+        best = std::max(best, value);
+        if (v[2 * x + 1] != 0.0f && value > 0.0f && row_inside && rx + x > 0 && rx + x + 1 < roi.width)
+          candidates.push_back({value, rx + x, ry});
       }
     }
   }, masked);

@@ -67,6 +67,17 @@ Points spread_over_detours(const Points& points, Points outline) {
   return out;
 }
 
+// Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
+double count_outside(const cv::Mat& mask, const cv::Mat& region) {
+  int count = 0;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* m = mask.ptr<uchar>(y);
+    const uchar* r = region.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols; ++x) count += (m[x] & ~r[x]) >> 7;
+  }
+  return count;
+}
+
 }  // namespace
 
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& s) {
@@ -96,45 +107,33 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   // Within the reach: the region and a round-capped band along its outline (a dilation by a disc of that
   // radius at the cost of the band's area); object-coloured pixels there, the log ratio looked up only there.
   const cv::Mat near = contour_region_mask(local, true, reach * scale, cv::Rect(0, 0, image.cols, image.rows));
-  const float threshold = static_cast<float>(-s.grow_threshold);
+  const std::vector<uchar> object_like = colours.below(static_cast<float>(-s.grow_threshold));
   cv::Mat candidate(inside.size(), CV_8U);
   for (int y = 0; y < inside.rows; ++y) {
     const uchar* n = near.ptr<uchar>(y);
     const uchar* in = inside.ptr<uchar>(y);
-    const cv::Vec3b* c = image.ptr<cv::Vec3b>(y);
+    const uchar* c = image.ptr<uchar>(y);
     uchar* o = candidate.ptr<uchar>(y);
-    for (int x = 0; x < inside.cols; ++x) o[x] = in[x] || (n[x] && colours.at(c[x]) < threshold) ? 255 : 0;
+    for (int x = 0; x < inside.cols; ++x)
+      o[x] = in[x] | (n[x] & object_like[LogRatioTable::cell(c + 3 * x)]);
   }
   cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * scale)));
   // Too few object-like pixels outside the region to add grow_min_area: nothing grows (the common case,
   // decided before the connected components and outlines).
-  if (cv::countNonZero(candidate & ~inside) < s.grow_min_area * area) return out;
+  if (count_outside(candidate, inside) < s.grow_min_area * area) return out;
   candidate |= inside;
-  // Only what is connected to the region: look-alikes elsewhere in the reach are not the object.
-  cv::Mat labels;
-  cv::connectedComponents(candidate, labels, 8, CV_32S);
-  std::vector<char> touches(inside.total() + 1, 0);
-  for (int y = 0; y < inside.rows; ++y) {
-    const uchar* in = inside.ptr<uchar>(y);
-    const int* l = labels.ptr<int>(y);
-    for (int x = 0; x < inside.cols; ++x)
-      if (in[x]) touches[static_cast<size_t>(l[x])] = 1;
-  }
-  cv::Mat grown(inside.size(), CV_8U);
-  for (int y = 0; y < grown.rows; ++y) {
-    const int* l = labels.ptr<int>(y);
-    uchar* g = grown.ptr<uchar>(y);
-    for (int x = 0; x < grown.cols; ++x) g[x] = l[x] > 0 && touches[static_cast<size_t>(l[x])] ? 255 : 0;
-  }
+  // The blob that holds the region, taken as the largest (look-alikes elsewhere in the reach are apart from
+  // it and smaller; when the largest is not the region's, nothing grows): one outline pass, no labelling.
   std::vector<std::vector<cv::Point>> blobs;
-  cv::findContours(grown, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::findContours(candidate, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
     return cv::contourArea(a) < cv::contourArea(b);
   });
   if (largest == blobs.end() || largest->size() < 3) return out;
   cv::Mat filled = cv::Mat::zeros(inside.size(), CV_8U);
   cv::drawContours(filled, blobs, static_cast<int>(largest - blobs.begin()), 255, cv::FILLED);
-  const double added = cv::countNonZero(filled & ~inside) / area;
+  const double added = count_outside(filled, inside) / area;
+  if (cv::countNonZero(filled) - added * area < 0.5 * area) return out;
   if (added < s.grow_min_area) return out;
 
   Points outline;

@@ -11,7 +11,7 @@ namespace cmocap {
 
 namespace {
 // Tile sides, px: corner maps cover a contour's whole inside, edge maps only the pixels near its points.
-constexpr int kCornerTile = 64;
+constexpr int kCornerTile = 64, kEdgeTile = 64;
 }  // namespace
 
 void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& scale) {
@@ -52,7 +52,7 @@ const TiledMap& SharedFrame::edge_map(double sigma, double contrast) {
   if (!map)
     map = std::make_unique<TiledMap>(grey_, 3, edge_map_margin(sigma), [sigma, contrast](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
       compute_edge_tile(padded, inner, sigma, contrast, out);
-    });
+    }, kEdgeTile);
   return *map;
 }
 

@@ -39,9 +39,13 @@ class LogRatioTable {
   LogRatioTable(const ColourModel& model, float clip);
   bool empty() const { return table_.empty(); }
   // Inline: it runs once per sampled pixel.
-  float at(const cv::Vec3b& bgr) const {
-    return table_[static_cast<size_t>(((bgr[0] >> kShift) * kBins + (bgr[1] >> kShift)) * kBins + (bgr[2] >> kShift))];
+  float at(const cv::Vec3b& bgr) const { return table_[cell(&bgr[0])]; }
+  // The cell of the BGR colour at bgr[0..2].
+  static size_t cell(const uchar* bgr) {
+    return static_cast<size_t>(((bgr[0] >> kShift) * kBins + (bgr[1] >> kShift)) * kBins + (bgr[2] >> kShift));
   }
+  // Per cell, 255 where the log ratio is below `threshold` and 0 elsewhere (a byte lookup for pixel loops).
+  std::vector<uchar> below(float threshold) const;
   static constexpr int kBins = 16, kShift = 4;  // bins per channel; 256 / kBins = 2^kShift
   static_assert((256 >> kShift) == kBins, "bins must match the shift");
 

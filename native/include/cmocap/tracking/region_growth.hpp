@@ -20,11 +20,12 @@ struct Growth {
 // `points` (closed) in the 8-bit BGR frame `bgr`; `model` learned from them there. Pixels within
 // settings.grow_reach (fraction of the contour's bounding-box diagonal) of the region whose log ratio
 // (outside_log_ratio) is below -settings.grow_threshold, connected to the region, are added (after an
-// opening of 2 px that drops hairline and single-pixel look-alikes). When that adds less than
+// opening of 2 px that drops hairline and single-pixel look-alikes; look-alikes apart from the region are
+// left out, and when one is larger than the grown region nothing grows). When that adds less than
 // settings.grow_min_area of the area, the points are returned as they are; otherwise the points next to
 // each grown part spread along it in order (as few neighbours as give about the contour's usual spacing
-// there), and the others stay where they are. Boxes over 40,000 pixels are grown on every second (third, ...)
-// pixel, so that the cost per frame stays bounded at any contour size.
+// there), and the others stay where they are. Boxes over settings.segment_max_pixels are grown downscaled
+// (nearest pixels), so that the cost per frame stays bounded at any contour size.
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& settings);
 // The same with the model's unclipped log-ratio table made beforehand (once per key, not per frame).
 Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable& object_ratio, const TrackSettings& settings);
