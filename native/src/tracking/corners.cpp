@@ -14,20 +14,31 @@ void compute_corner_tile(const cv::Mat& padded, cv::Rect inner, int block_size, 
   cv::cornerMinEigenVal(padded, eig, block_size, 3);
   cv::dilate(eig, dilated, cv::Mat());
   cv::compare(eig, dilated, flags, cv::CMP_GE);  // 255 where no neighbour is stronger
-  cv::Mat flag_values;
-  flags(inner).convertTo(flag_values, CV_32F, 1.0 / 255.0);
-  const cv::Mat planes[] = {eig(inner), flag_values};
-  cv::merge(planes, 2, out);
+  // Channel 1: columns from each pixel to the row's next local maximum (0 on one, to the row's end when there
+  // is none), so that a contour's selection steps from maximum to maximum instead of visiting every pixel.
+  out.create(inner.size(), CV_32FC2);
+  for (int y = 0; y < inner.height; ++y) {
+    const float* e = eig.ptr<float>(y + inner.y) + inner.x;
+    const uchar* f = flags.ptr<uchar>(y + inner.y) + inner.x;
+    float* o = out.ptr<float>(y);
+    int next = inner.width;
+    for (int x = inner.width - 1; x >= 0; --x) {
+      if (f[x]) next = x;
+      o[2 * x] = e[x];
+      o[2 * x + 1] = static_cast<float>(next - x);
+    }
+  }
 }
 
 std::vector<cv::Point2f> select_corners(const TiledMap& strength, cv::Rect roi, const cv::Mat& mask, int max_corners,
                                         double quality, double min_distance) {
   std::vector<cv::Point2f> corners;
   if (roi.width < 3 || roi.height < 3 || max_corners <= 0) return corners;
-  // One pass over the masked pixels of the tiles the mask meets: the strongest corner under the mask sets the
-  // quality threshold (as cv::goodFeaturesToTrack does); candidates are the map's local maxima, off the box's
-  // outermost pixels. (A pixel above the threshold is a local maximum of the thresholded map exactly when it
-  // is one of the map, so the frame's shared flags serve every contour.)
+  // The map's local maxima under the mask, off the box's outermost pixels, visited from one to the next along
+  // each row of the tiles the mask meets; the strongest of them sets the quality threshold (cv::goodFeaturesToTrack
+  // takes the strongest masked pixel, which is the same but where a stronger neighbour lies outside the mask).
+  // A pixel above the threshold is a local maximum of the thresholded map exactly when it is one of the map, so
+  // the frame's shared map serves every contour.
   struct Candidate {
     float value;
     int x, y;
@@ -37,15 +48,16 @@ std::vector<cv::Point2f> select_corners(const TiledMap& strength, cv::Rect roi, 
   const auto masked = [&](cv::Rect part) { return cv::countNonZero(mask(part - roi.tl())) > 0; };
   strength.for_each_tile(roi, [&](const cv::Mat& values, cv::Rect part) {
     for (int y = 0; y < part.height; ++y) {
-      const float* v = values.ptr<float>(y);
       const int ry = part.y - roi.y + y, rx = part.x - roi.x;
+      if (ry <= 0 || ry + 1 >= roi.height) continue;
+      const float* v = values.ptr<float>(y);
       const uchar* m = mask.ptr<uchar>(ry) + rx;
-      const bool row_inside = ry > 0 && ry + 1 < roi.height;
-      for (int x = 0; x < part.width; ++x) {
-        const float value = m[x] ? v[2 * x] : 0.0f;  // no branch on the mask: most pixels are no candidates
-        best = std::max(best, value);
-        if (v[2 * x + 1] != 0.0f && value > 0.0f && row_inside && rx + x > 0 && rx + x + 1 < roi.width)
-          candidates.push_back({value, rx + x, ry});
+      for (int x = static_cast<int>(v[1]); x < part.width;) {
+        if (m[x] && v[2 * x] > 0.0f && rx + x > 0 && rx + x + 1 < roi.width) {
+          best = std::max(best, v[2 * x]);
+          candidates.push_back({v[2 * x], rx + x, ry});
+        }
+        if (++x < part.width) x += static_cast<int>(v[2 * x + 1]);
       }
     }
   }, masked);
