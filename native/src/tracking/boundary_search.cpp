@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <glm/common.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "cmocap/tracking/assign.hpp"
+#include "cmocap/tracking/chain_labels.hpp"
 #include "cmocap/tracking/regions.hpp"
 
 namespace cmocap {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Colour evidence per sample is clipped to +-this (nats): one odd pixel cannot outvote a run of good ones.
 constexpr float kLogRatioClip = 3.0f;
 // Object colours are learned this far inside the key contour, fresh background colours from this far outside
@@ -23,47 +22,6 @@ constexpr double kInset = 2.0, kKeyNear = 4.0, kFreshNear = 6.0;
 constexpr int kSupportSamples = 6;
 // Boundary samples (4 per point) each point may move along when a loop is rebuilt: 4 points' spacing.
 constexpr int kUntangleWindow = 16;
-
-// Viterbi over the labels (offsets along the normal) of a closed chain: unary (n x K) plus smoothness * (la -
-// lb)^2 between neighbours. The chain is solved open first, then again with the first label fixed to the open
-// solution's so that the closing pair is scored too.
-std::vector<int> closed_chain_labels(const cv::Mat& unary, double smoothness) {
-  const int n = unary.rows, k_count = unary.cols;
-  std::vector<double> pair(static_cast<size_t>(k_count * k_count));
-  for (int a = 0; a < k_count; ++a)
-    for (int b = 0; b < k_count; ++b) pair[static_cast<size_t>(a * k_count + b)] = smoothness * (a - b) * (a - b);
-  std::vector<int> back(static_cast<size_t>(n * k_count));
-  std::vector<double> cost(static_cast<size_t>(k_count)), next(static_cast<size_t>(k_count)), sum(static_cast<size_t>(k_count));
-  auto solve = [&](int first) {
-    for (int a = 0; a < k_count; ++a) cost[a] = first < 0 || a == first ? unary.at<double>(0, a) : kInf;
-    for (int i = 1; i < n; ++i) {
-      const double* u = unary.ptr<double>(i);
-      for (int b = 0; b < k_count; ++b) {
-        // The sums first (they vectorise; pair is symmetric), then the first minimum.
-        const double* to_b = &pair[static_cast<size_t>(b * k_count)];
-        for (int a = 0; a < k_count; ++a) sum[a] = cost[a] + to_b[a];
-        double best = kInf;
-        int arg = 0;
-        for (int a = 0; a < k_count; ++a)
-          if (sum[a] < best) best = sum[a], arg = a;
-        next[b] = best + u[b];
-        back[static_cast<size_t>(i * k_count + b)] = arg;
-      }
-      std::swap(cost, next);
-    }
-    if (first >= 0)
-      for (int a = 0; a < k_count; ++a) cost[a] += pair[static_cast<size_t>(a * k_count + first)];
-    int a = static_cast<int>(std::min_element(cost.begin(), cost.end()) - cost.begin());
-    std::vector<int> labels(static_cast<size_t>(n));
-    for (int i = n - 1; i >= 0; --i) {
-      labels[static_cast<size_t>(i)] = a;
-      if (i > 0) a = back[static_cast<size_t>(i * k_count + a)];
-    }
-    return labels;
-  };
-  const std::vector<int> open = solve(-1);
-  return solve(open[0]);
-}
 
 // Outward unit normals of a closed contour (contours::normals points inward for positive signed area).
 Points outward_normals(const Points& points) {
