@@ -4,6 +4,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "cmocap/tracking/assign.hpp"
 #include "cmocap/tracking/chain_labels.hpp"
@@ -42,14 +43,26 @@ bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
   return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0);
 }
 
-// A closed polygon is simple when no two non-adjacent edges cross (O(n^2): 20k tests for 200 points).
+// A closed polygon is simple when no two non-adjacent edges cross. Edges in order of their leftmost x, each
+// tested only against the earlier ones whose x range reaches it (a sweep: about n log n, not n^2 / 2 tests).
 bool is_simple(const Points& p) {
   const size_t n = p.size();
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 2; j < n; ++j) {
-      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  const auto left = [&](size_t i) { return std::min(p[i].x, p[(i + 1) % n].x); };
+  const auto right = [&](size_t i) { return std::max(p[i].x, p[(i + 1) % n].x); };
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return left(a) < left(b); });
+  std::vector<size_t> active;
+  for (const size_t i : order) {
+    const double x = left(i);
+    active.erase(std::remove_if(active.begin(), active.end(), [&](size_t j) { return right(j) < x; }), active.end());
+    for (const size_t j : active) {
+      const size_t gap = i > j ? i - j : j - i;
+      if (gap == 1 || gap == n - 1) continue;  // neighbours (through the closing edge too) share a point
       if (segments_cross(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) return false;
     }
+    active.push_back(i);
+  }
   return true;
 }
 
