@@ -25,13 +25,26 @@ Points spread_over_detours(const Points& points, Points outline) {
   const int n = static_cast<int>(points.size()), m = 4 * n;
   if ((signed_area(outline) > 0.0) != (signed_area(points) > 0.0)) std::reverse(outline.begin(), outline.end());
   const Points b = resample_by_arc_length(outline, true, m);
+  // The nearest sample (the lowest index among equally near ones), searched outwards from the point's x in
+  // the samples sorted by x, stopping where x alone is farther than the best so far.
+  std::vector<int> by_x(static_cast<size_t>(m));
+  for (int j = 0; j < m; ++j) by_x[static_cast<size_t>(j)] = j;
+  std::sort(by_x.begin(), by_x.end(), [&](int a, int c) { return b[static_cast<size_t>(a)].x < b[static_cast<size_t>(c)].x; });
   std::vector<int> at(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) {
-    double best = 1e300;
-    for (int j = 0; j < m; ++j) {
-      const double d = glm::distance(points[static_cast<size_t>(i)], b[static_cast<size_t>(j)]);
-      if (d < best) best = d, at[static_cast<size_t>(i)] = j;
-    }
+    const glm::dvec2 p = points[static_cast<size_t>(i)];
+    const auto start = std::lower_bound(by_x.begin(), by_x.end(), p.x, [&](int j, double x) { return b[static_cast<size_t>(j)].x < x; });
+    double best = std::numeric_limits<double>::infinity();
+    int arg = 0;
+    const auto consider = [&](int j) {
+      const glm::dvec2 d = b[static_cast<size_t>(j)] - p;
+      const double d2 = glm::dot(d, d);
+      if (d2 < best || (d2 == best && j < arg)) best = d2, arg = j;
+    };
+    for (auto k = start; k != by_x.end() && (b[static_cast<size_t>(*k)].x - p.x) * (b[static_cast<size_t>(*k)].x - p.x) <= best; ++k) consider(*k);
+    for (auto k = start; k != by_x.begin() && (p.x - b[static_cast<size_t>(*(k - 1))].x) * (p.x - b[static_cast<size_t>(*(k - 1))].x) <= best; --k)
+      consider(*(k - 1));
+    at[static_cast<size_t>(i)] = arg;
   }
   // Samples from point 0's, step by step around the loop: a step back (by less than half the loop) is a point
   // that fell behind its predecessor and joins it. Steps that add up to more than one loop: the points do not
@@ -108,14 +121,16 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   // radius at the cost of the band's area); object-coloured pixels there, the log ratio looked up only there.
   const cv::Mat near = contour_region_mask(local, true, reach * scale, cv::Rect(0, 0, image.cols, image.rows));
   const std::vector<uchar> object_like = colours.below(static_cast<float>(-s.grow_threshold));
+  const uchar* const table = object_like.data();  // locals: the byte stores below could alias members
+  const int cols = inside.cols;
   cv::Mat candidate(inside.size(), CV_8U);
   for (int y = 0; y < inside.rows; ++y) {
     const uchar* n = near.ptr<uchar>(y);
     const uchar* in = inside.ptr<uchar>(y);
     const uchar* c = image.ptr<uchar>(y);
     uchar* o = candidate.ptr<uchar>(y);
-    for (int x = 0; x < inside.cols; ++x)
-      o[x] = in[x] | (n[x] & object_like[LogRatioTable::cell(c + 3 * x)]);
+    // Looked up in the band only (inside and beyond the reach come in long runs: the branches predict well).
+    for (int x = 0; x < cols; ++x) o[x] = in[x] ? 255 : n[x] ? table[LogRatioTable::cell(c + 3 * x)] : 0;
   }
   cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * scale)));
   // Too few object-like pixels outside the region to add grow_min_area: nothing grows (the common case,
