@@ -52,6 +52,18 @@ SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s)
   cv::invert(system, inverse, cv::DECOMP_LU);
 }
 
+glm::dvec2 SnakeSystem::solve_row(int i, const double* x, const double* y) const {
+  // Row i of inverse * (x, y), with four partial sums per coordinate (independent chains: a dense product of
+  // a 200-point contour's 200 x 200 inverse per iteration is the snake's main cost, cv::gemm's overhead more).
+  const double* row = inverse.ptr<double>(i);
+  double sx[4] = {0.0, 0.0, 0.0, 0.0}, sy[4] = {0.0, 0.0, 0.0, 0.0};
+  int j = 0;
+  for (; j + 4 <= n_; j += 4)
+    for (int k = 0; k < 4; ++k) sx[k] += row[j + k] * x[j + k], sy[k] += row[j + k] * y[j + k];
+  for (; j < n_; ++j) sx[0] += row[j] * x[j], sy[0] += row[j] * y[j];
+  return {(sx[0] + sx[1]) + (sx[2] + sx[3]), (sy[0] + sy[1]) + (sy[2] + sy[3])};
+}
+
 Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const SnakeSettings& s) {
   validate_contour(points, closed, "snake");
   const TiledMap edges(grey, 3, edge_map_margin(s.edge_sigma), [&s](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
@@ -101,7 +113,7 @@ Points relax_snake(const Points& points, bool closed, const TiledMap& edges, con
   };
 
   Points current = points;
-  cv::Mat rhs(n, 2, CV_64F);
+  std::vector<double> rhs_x(static_cast<size_t>(n)), rhs_y(static_cast<size_t>(n));
   for (int it = 0; it < s.iterations; ++it) {
     const Points nrm = normals(current, closed);
     for (int i = 0; i < n; ++i) {
@@ -111,13 +123,12 @@ Points relax_snake(const Points& points, bool closed, const TiledMap& edges, con
         if (s.normal_external_only) fe = nrm[i] * (fe.x * nrm[i].x + fe.y * nrm[i].y);
         f += s.edge_weight * fe;
       }
-      rhs.at<double>(i, 0) = current[i].x / step + rest_term.at<double>(i, 0) + f.x;
-      rhs.at<double>(i, 1) = current[i].y / step + rest_term.at<double>(i, 1) + f.y;
+      rhs_x[i] = current[i].x / step + rest_term.at<double>(i, 0) + f.x;
+      rhs_y[i] = current[i].y / step + rest_term.at<double>(i, 1) + f.y;
     }
     if (fixed)
-      for (int r : {0, n - 1}) rhs.at<double>(r, 0) = points[r].x, rhs.at<double>(r, 1) = points[r].y;
-    const cv::Mat next = system.inverse * rhs;
-    for (int i = 0; i < n; ++i) current[i] = {next.at<double>(i, 0), next.at<double>(i, 1)};
+      for (int r : {0, n - 1}) rhs_x[r] = points[r].x, rhs_y[r] = points[r].y;
+    for (int i = 0; i < n; ++i) current[i] = system.solve_row(i, rhs_x.data(), rhs_y.data());
   }
   return current;
 }

@@ -21,6 +21,8 @@ struct SnakeSystem {
   bool fits(int n, bool closed) const { return n_ == n && closed_ == closed; }
   cv::Mat internal;  // A
   cv::Mat inverse;   // (A + I/step)^-1, with the fixed ends' rows replaced by identity rows
+  // Point i of inverse * (x, y): the next positions from the right-hand sides' two columns (n values each).
+  glm::dvec2 solve_row(int i, const double* x, const double* y) const;
  private:
   int n_ = 0;
   bool closed_ = false;
