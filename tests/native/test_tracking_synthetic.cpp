@@ -172,3 +172,23 @@ TEST(TrackingSynthetic, BadInputRaisesAndPointsLeavingTheImageAreFlagged) {
   EXPECT_FALSE(out[0].outside[1]);
   EXPECT_TRUE(out[0].outside[2]);
 }
+
+TEST(TrackingSynthetic, SnakeSystemRowsEqualTheInverseTimesTheRightHandSide) {
+  // solve_row (four partial sums) against cv::Mat's product, for closed and open contours of sizes that do
+  // and do not divide by four.
+  cv::RNG rng(5);
+  for (const int n : {3, 7, 50, 201})
+    for (const bool closed : {true, false}) {
+      const cmocap::SnakeSystem system(n, closed, cmocap::SnakeSettings{});
+      cv::Mat rhs(n, 2, CV_64F);
+      rng.fill(rhs, cv::RNG::UNIFORM, -500.0, 500.0);
+      std::vector<double> x(static_cast<size_t>(n)), y(static_cast<size_t>(n));
+      for (int i = 0; i < n; ++i) x[i] = rhs.at<double>(i, 0), y[i] = rhs.at<double>(i, 1);
+      const cv::Mat expected = system.inverse * rhs;
+      for (int i = 0; i < n; ++i) {
+        const glm::dvec2 got = system.solve_row(i, x.data(), y.data());
+        EXPECT_NEAR(got.x, expected.at<double>(i, 0), 1e-9) << n << " points, row " << i;
+        EXPECT_NEAR(got.y, expected.at<double>(i, 1), 1e-9) << n << " points, row " << i;
+      }
+    }
+}
