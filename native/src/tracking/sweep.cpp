@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <glm/common.hpp>
 #include <opencv2/core/utility.hpp>
 
 #include "cmocap/core/errors.hpp"
@@ -49,6 +50,14 @@ Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
 
 bool Sweep::covers(const Leg& leg, int frame) const {
   return (frame - leg.first) * dir_ >= 0 && (leg.last - frame) * dir_ >= 0;
+}
+
+double Sweep::box_area(size_t i) const {
+  const Points& p = runs_.at(i).current;
+  if (p.empty()) return 0.0;
+  glm::dvec2 lo = p[0], hi = p[0];
+  for (const auto& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
+  return (hi.x - lo.x) * (hi.y - lo.y);
 }
 
 bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
@@ -118,6 +127,8 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
     frames[scale] = {&a, &b};
     prepare_motion(a, b, legs, corners);
   }
+  // Largest contours first: with several threads the last one to finish is then a small one.
+  std::stable_sort(active.begin(), active.end(), [&](size_t a, size_t b) { return box_area(a) > box_area(b); });
   parallel(active.size(), [&](size_t k) {
     const size_t i = active[k];
     const auto [a, b] = frames.at(scale_[i]);
