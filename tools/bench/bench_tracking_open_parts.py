@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Open contours over parts on DAVIS horsejump-high: how well pieces of an outline are tracked.
+
+The shared protocol scores one closed contour around the whole object. Artists also draw open contours along
+parts (a leg's outline, the back): this cuts the frame-0 mask's outline into --pieces pieces of --points
+points, tracks them as open contours together from frame 0 (unassisted, default settings), and reports per
+frame the share of points within the protocol's tolerance (ceil(0.008 x diagonal) px) of the true boundary and
+their mean distance to it, with the closed whole outline's points (same protocol, 200 points) for comparison.
+
+    /usr/bin/python3 tools/bench/bench_tracking_open_parts.py [--pieces 10] [--points 50] [--set name=value ...]
+
+Skips (exit 0) when ../shared is absent.
+"""
+import argparse
+import sys
+
+import bench_tracking_davis as davis
+
+
+def boundary_distance(cv2, np, mask):
+    """Distance (px) of every pixel to the mask's outer boundary."""
+    boundary = np.zeros_like(mask)
+    cv2.drawContours(boundary, cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)[0], -1, 1, 1)
+    return cv2.distanceTransform(1 - boundary, cv2.DIST_L2, 5)
+
+
+def scores(cv2, np, masks, tracked, tol):
+    """Per frame 1.. the share of points within tol px of the true boundary and their mean distance."""
+    h, w = masks[0].shape
+    within, mean = [], []
+    for f in range(1, len(masks)):
+        d = boundary_distance(cv2, np, masks[f])
+        pts = np.concatenate([t[f] for t in tracked])
+        x = np.clip(np.round(pts[:, 0]).astype(int), 0, w - 1)
+        y = np.clip(np.round(pts[:, 1]).astype(int), 0, h - 1)
+        within.append(float((d[y, x] <= tol).mean()))
+        mean.append(float(d[y, x].mean()))
+    return np.array(within), np.array(mean)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sequence", default=str(davis.SHARED / "data" / "davis" / "horsejump-high"))
+    ap.add_argument("--pieces", type=int, default=10)
+    ap.add_argument("--points", type=int, default=50)
+    ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    args = ap.parse_args()
+    if not (davis.SHARED / "eval" / "contour_protocol.py").exists():
+        print("skipped: ../shared (protocol and DAVIS data) is absent")
+        return 0
+    sys.path.insert(0, str(davis.SHARED / "eval"))
+    import contour_protocol as cp
+    import cv2
+    import numpy as np
+    from contour_mocap import cmocap
+
+    settings = davis.make_settings(cmocap, args.set)
+    frame_paths, masks = cp.load_sequence(args.sequence)
+    frames = cmocap.InMemoryFrames([cv2.imread(p) for p in frame_paths])
+    last = len(frame_paths) - 1
+    blobs, _ = cv2.findContours(masks[0], cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    outline = max(blobs, key=cv2.contourArea)[:, 0, :].astype(np.float64)
+    n = len(outline)
+    pieces = [cmocap.resample_contour(outline[k * n // args.pieces:(k + 1) * n // args.pieces + 1], args.points,
+                                      closed=False) for k in range(args.pieces)]
+    open_runs = cmocap.track_contours(frames, [dict(points=p, start_frame=0, end_frame=last, closed=False,
+                                                    settings=settings) for p in pieces])
+    whole, _, _ = cmocap.track_contour(frames, 0, cp.initial_contour(masks[0], 200).astype("float64"), last,
+                                       closed=True, settings=settings)
+    h, w = masks[0].shape
+    tol = int(np.ceil(0.008 * np.hypot(h, w)))
+    rows = (("open pieces", scores(cv2, np, masks, [np.asarray(r[0]) for r in open_runs], tol)),
+            ("closed whole outline", scores(cv2, np, masks, [np.asarray(whole)], tol)))
+    print(f"{args.pieces} open pieces x {args.points} points; share of points within {tol} px of the true boundary")
+    print(f"{'contours':22s} {'mean':>6s} {'min':>6s} {'f1-10':>6s} {'f11-25':>6s} {'f26-49':>6s} {'mean px':>8s}")
+    for name, (within, mean) in rows:
+        print(f"{name:22s} {within.mean():6.3f} {within.min():6.3f} {within[:10].mean():6.3f} "
+              f"{within[10:25].mean():6.3f} {within[25:].mean():6.3f} {mean.mean():8.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
