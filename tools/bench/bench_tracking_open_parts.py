@@ -76,6 +76,18 @@ def main():
     for name, (within, mean) in rows:
         print(f"{name:22s} {within.mean():6.3f} {within.min():6.3f} {within[:10].mean():6.3f} "
               f"{within[10:25].mean():6.3f} {within[25:].mean():6.3f} {mean.mean():8.1f}")
+    # Does the confidence flag the lost pieces? Per piece and frame: its share within tolerance against its
+    # confidence.
+    share, confidence = [], []
+    for r in open_runs:
+        within, _ = scores(cv2, np, masks, [np.asarray(r[0])], tol)
+        share.extend(within)
+        confidence.extend(np.asarray(r[1])[1:])
+    share, confidence = np.array(share), np.array(confidence)
+    lost, held = share < 0.2, share >= 0.8
+    print(f"confidence of the open pieces: correlation with their share {np.corrcoef(share, confidence)[0, 1]:.2f}; "
+          f"mean {confidence[lost].mean():.2f} where lost (share < 0.2, {int(lost.sum())} piece-frames), "
+          f"{confidence[held].mean():.2f} where held (share >= 0.8, {int(held.sum())})")
     return 0
 
 

@@ -28,6 +28,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.current = points;
   run.before.clear();
   run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
+  run.sides = run.closed ? SideColours{} : side_colours(frame.bgr(), points, false);
   if (run.closed && run.settings.segment && !run.settings.graph_cut) {
     // Parts the given contour left out, found by its own colours; then the colours of what it now encloses.
     const Growth g = grow_region(frame.bgr(), points, run.model.object_ratio, run.settings);
@@ -73,8 +74,17 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   out.frame = to.index();
   out.points = guess;
   const double support = edge_support(edges, guess);
-  const double c = closed && s.segment ? 0.35 * motion + 0.4 * agreement + 0.25 * support : 0.6 * motion + 0.4 * support;
-  out.confidence = std::clamp(s.predict_motion ? c : support, 0.0, 1.0);
+  double c = 0.0;
+  if (closed) {
+    c = s.segment ? 0.35 * motion + 0.4 * agreement + 0.25 * support : 0.6 * motion + 0.4 * support;
+    if (!s.predict_motion) c = support;
+  } else {
+    // Edges and static background corners stay strong where an open contour slipped onto another edge; the
+    // colours either side do not (docs/benchmarks.md, open contours over parts).
+    const double sides = side_similarity(run.sides, side_colours(to.bgr(), guess, false));
+    c = 0.7 * sides + (s.predict_motion ? 0.18 * motion + 0.12 * support : 0.3 * support);
+  }
+  out.confidence = std::clamp(c, 0.0, 1.0);
   out.outside = outside_image(guess, to.grey().size());
   run.before = run.current;
   run.current = guess;

@@ -8,6 +8,7 @@
 #include "cmocap/tracking/segment.hpp"
 #include "cmocap/tracking/settings.hpp"
 #include "cmocap/tracking/shared_frame.hpp"
+#include "cmocap/tracking/side_colours.hpp"
 #include "cmocap/tracking/snake.hpp"
 #include "cmocap/tracking/tracker.hpp"
 
@@ -20,6 +21,7 @@ struct ContourRun {
   Points current;  // the contour at the run's current frame
   Points before;   // at the frame before it in the tracking direction, or empty
   AppearanceModel model;  // the inside's colours, learned where the run was (re)started
+  SideColours sides;      // open contours: the colours either side, learned there too
   SnakeSystem snake;      // made once for the contour's size
 };
 
