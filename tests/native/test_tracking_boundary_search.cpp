@@ -181,3 +181,70 @@ TEST(BoundarySearch, OnAFlatImageThePredictionStays) {
   for (size_t i = 0; i < predicted.size(); ++i) EXPECT_LT(glm::distance(r.points[i], predicted[i]), 1e-9);
   EXPECT_EQ(r.agreement, 0.0);
 }
+
+namespace {
+
+// The disc with a thin leg (8 px wide, 45 px long) hanging below it, the leg in a grey the colour model has
+// seen neither inside nor outside (no evidence either way, like white socks against light sand); its exact
+// outline (pixel centres of the boundary, evenly resampled) and the image.
+struct LeggedDisc {
+  cv::Mat image;
+  Points outline;
+  cv::Rect leg;
+};
+
+LeggedDisc legged_disc() {
+  LeggedDisc out{disc_image(), {}, cv::Rect(static_cast<int>(kCentre.x) - 4, static_cast<int>(kCentre.y) + 45, 8, 45)};
+  out.image(out.leg).setTo(cv::Scalar(128, 128, 128));
+  cv::Mat mask = cv::Mat::zeros(out.image.size(), CV_8U);
+  cv::circle(mask, cv::Point(static_cast<int>(kCentre.x), static_cast<int>(kCentre.y)), static_cast<int>(kRadius), 255,
+             cv::FILLED);
+  mask(out.leg).setTo(255);
+  std::vector<std::vector<cv::Point>> blobs;
+  cv::findContours(mask, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  Points boundary;
+  for (const auto& p : blobs.at(0)) boundary.emplace_back(p.x, p.y);
+  out.outline = cmocap::resample_by_arc_length(boundary, true, 160);
+  return out;
+}
+
+}  // namespace
+
+TEST(BoundarySearch, KeepsAThinPartWhoseFarSideLooksLikeTheSurroundings) {
+  const LeggedDisc scene = legged_disc();
+  cmocap::TrackSettings s;
+  // Colours from the disc alone: the leg's grey is unseen, neither object nor surroundings.
+  const cmocap::ColourModel model = cmocap::learn_boundary_colours(scene.image, ellipse(kCentre, kRadius, kRadius, 80), s);
+  const double leg_end = scene.leg.y + scene.leg.height - 1;
+  const auto lowest = [](const Points& p) {
+    return std::max_element(p.begin(), p.end(), [](glm::dvec2 a, glm::dvec2 b) { return a.y < b.y; })->y;
+  };
+  ASSERT_NEAR(lowest(scene.outline), leg_end, 0.5);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(scene.image, scene.outline, model, s);
+  ASSERT_TRUE(r.ok);
+  // The evidence stops at the leg's far side and 8 px beyond the prediction: most of the leg stays (its
+  // neutral tip gives a little), the disc's points stay within 1.5 px.
+  EXPECT_GT(lowest(r.points), leg_end - 14.0);
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    if (scene.outline[i].y < scene.leg.y - 5) {
+      EXPECT_LT(glm::distance(r.points[i], scene.outline[i]), 1.5) << "point " << i;
+    }
+  }
+  // Reading the whole range (search_depth 0, the earlier search), the surroundings beyond the leg cut half of
+  // it off.
+  s.search_depth = 0.0;
+  EXPECT_LT(lowest(cmocap::search_boundary(scene.image, scene.outline, model, s).points), leg_end - 18.0);
+}
+
+TEST(BoundarySearch, TwoPointsOnOnePixelAreNotALoop) {
+  // A key snapped onto the boundary often puts two points on one pixel: that is no self-intersection, so the
+  // contour is not rebuilt and respaced (which would move the pair apart along the outline).
+  const cv::Mat image = disc_image();
+  cmocap::TrackSettings s;
+  Points key = ellipse(kCentre, kRadius - 0.5, kRadius - 0.5, 60);
+  key[11] = key[10];
+  const cmocap::BoundarySearch r = cmocap::search_boundary(image, key, cmocap::learn_boundary_colours(image, key, s), s);
+  ASSERT_TRUE(r.ok);
+  EXPECT_LT(glm::distance(r.points[10], r.points[11]), 1.0);
+  for (size_t i = 0; i < key.size(); ++i) EXPECT_LT(glm::distance(r.points[i], key[i]), 1.5) << "point " << i;
+}

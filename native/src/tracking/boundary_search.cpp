@@ -5,6 +5,7 @@
 #include <limits>
 #include <glm/common.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "cmocap/tracking/assign.hpp"
 #include "cmocap/tracking/regions.hpp"
@@ -73,13 +74,13 @@ Points outward_normals(const Points& points) {
   return n;
 }
 
-// Whether segments (a, b) and (c, d) cross (touching counts).
+// Whether segments (a, b) and (c, d) properly cross. Touching does not count: it does not turn the normals
+// inside out, and a key snapped onto the true boundary often has two points on one pixel, which would
+// otherwise be rebuilt and respaced off the parts it reaches (measured on DAVIS keys).
 bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
   auto side = [](glm::dvec2 p, glm::dvec2 q, glm::dvec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
   const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
-  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0) &&
-         std::min(a.x, b.x) <= std::max(c.x, d.x) && std::min(c.x, d.x) <= std::max(a.x, b.x) &&
-         std::min(a.y, b.y) <= std::max(c.y, d.y) && std::min(c.y, d.y) <= std::max(a.y, b.y);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
 // A closed polygon is simple when no two non-adjacent edges cross (O(n^2): 20k tests for 200 points).
@@ -99,6 +100,35 @@ double parabola_offset(const double* cost, int k, int k_count) {
   const double curvature = cost[k - 1] - 2.0 * cost[k] + cost[k + 1];
   if (!(curvature > 0.0)) return 0.0;
   return std::clamp(0.5 * (cost[k - 1] - cost[k + 1]) / curvature, -0.5, 0.5);
+}
+
+// Samples nearer the point than this are not tested against the predicted region: its raster is ambiguous
+// within a px or two of the outline (px).
+constexpr int kRegionMargin = 3;
+
+// Zeroes the log ratios `q` (n x (2 range + 1), offset k - range along point i's outward normal at (map_x,
+// map_y)) beyond where each normal first leaves `region` inwards or first enters it outwards.
+void limit_to_region(cv::Mat& q, const cv::Mat& map_x, const cv::Mat& map_y, const cv::Mat& region, int range) {
+  const int k_count = q.cols;
+  for (int i = 0; i < q.rows; ++i) {
+    float* qi = q.ptr<float>(i);
+    const float* xs = map_x.ptr<float>(i);
+    const float* ys = map_y.ptr<float>(i);
+    const auto inside = [&](int k) {
+      const long x = std::lround(xs[k]), y = std::lround(ys[k]);
+      return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<uchar>(static_cast<int>(y), static_cast<int>(x)) != 0;
+    };
+    for (int k = range - kRegionMargin; k >= 0; --k)
+      if (!inside(k)) {
+        std::fill(qi, qi + k + 1, 0.0f);
+        break;
+      }
+    for (int k = range + kRegionMargin; k < k_count; ++k)
+      if (inside(k)) {
+        std::fill(qi + k, qi + k_count, 0.0f);
+        break;
+      }
+  }
 }
 
 }  // namespace
@@ -174,6 +204,9 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
       const double x = static_cast<double>(map_x.at<float>(i, k)) + box.x, y = static_cast<double>(map_y.at<float>(i, k)) + box.y;
       if (x < -0.5 || y < -0.5 || x > bgr.cols - 0.5 || y > bgr.rows - 0.5) off_frame.at<uchar>(i, k) = 1, q.at<float>(i, k) = 0.0f;
     }
+  // The evidence stops where the normal leaves the predicted region inwards or enters it outwards (a thin
+  // part's far side, a neighbouring part): there it says nothing about this point's boundary.
+  if (s.search_depth > 0.0) limit_to_region(q, map_x, map_y, contour_region_mask(prior, true, 0.0, box), range);
   // Colours smoothed over about a px (binomial 1-2-1 across and along the normal) before differencing, as a
   // Gaussian blur of the frame would, at the cost of the samples only.
   cv::Mat centre, left, right, sides, colour;
@@ -190,15 +223,18 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   // beyond it like the surroundings (q > 0); an edge across the normal there lowers it; straying from the
   // prediction raises it.
   cv::Mat unary(n, k_count, CV_64F);
+  const int depth = s.search_depth > 0.0 ? std::max(1, static_cast<int>(std::lround(s.search_depth))) : k_count;
+  std::vector<double> cum(static_cast<size_t>(k_count + 1));
   for (int i = 0; i < n; ++i) {
     const float* qi = q.ptr<float>(i);
     const cv::Vec3f* ci = colour.ptr<cv::Vec3f>(i);
-    double total = 0.0;
-    for (int k = 0; k < k_count; ++k) total += qi[k];
-    double upto = 0.0;
+    // Evidence between the prediction and offset k, and up to search_depth px beyond either (prefix sums):
+    // far behind the prediction it is another part's.
+    cum[0] = 0.0;
+    for (int k = 0; k < k_count; ++k) cum[static_cast<size_t>(k + 1)] = cum[static_cast<size_t>(k)] + qi[k];
     for (int k = 0; k < k_count; ++k) {
-      upto += qi[k];
-      const double region = upto - (total - upto);
+      const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
+      const double region = 2.0 * cum[static_cast<size_t>(k + 1)] - cum[static_cast<size_t>(lo)] - cum[static_cast<size_t>(hi)];
       double edge = 0.0;
       if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
         edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
