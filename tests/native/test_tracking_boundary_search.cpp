@@ -213,6 +213,7 @@ LeggedDisc legged_disc() {
 TEST(BoundarySearch, KeepsAThinPartWhoseFarSideLooksLikeTheSurroundings) {
   const LeggedDisc scene = legged_disc();
   cmocap::TrackSettings s;
+  s.search_depth = 8.0;
   // Colours from the disc alone: the leg's grey is unseen, neither object nor surroundings.
   const cmocap::ColourModel model = cmocap::learn_boundary_colours(scene.image, ellipse(kCentre, kRadius, kRadius, 80), s);
   const double leg_end = scene.leg.y + scene.leg.height - 1;

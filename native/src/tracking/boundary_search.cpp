@@ -223,6 +223,9 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   // beyond it like the surroundings (q > 0); an edge across the normal there lowers it; straying from the
   // prediction raises it.
   cv::Mat unary(n, k_count, CV_64F);
+  // For the sub-pixel fit: the prefix sums and the edge and prior terms. Candidates further from the
+  // prediction read further beyond it, so the fit compares a label's neighbours over the label's own window.
+  cv::Mat sums(n, k_count + 1, CV_64F), rest(n, k_count, CV_64F);
   const int depth = s.search_depth > 0.0 ? std::max(1, static_cast<int>(std::lround(s.search_depth))) : k_count;
   std::vector<double> cum(static_cast<size_t>(k_count + 1));
   for (int i = 0; i < n; ++i) {
@@ -232,6 +235,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
     // far behind the prediction it is another part's.
     cum[0] = 0.0;
     for (int k = 0; k < k_count; ++k) cum[static_cast<size_t>(k + 1)] = cum[static_cast<size_t>(k)] + qi[k];
+    std::copy(cum.begin(), cum.end(), sums.ptr<double>(i));
     for (int k = 0; k < k_count; ++k) {
       const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
       const double region = 2.0 * cum[static_cast<size_t>(k + 1)] - cum[static_cast<size_t>(lo)] - cum[static_cast<size_t>(hi)];
@@ -239,7 +243,8 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
       if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
         edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
       const double t = k - range;
-      unary.at<double>(i, k) = region - s.search_edge_weight * edge + s.search_prior_weight * t * t;
+      rest.at<double>(i, k) = -s.search_edge_weight * edge + s.search_prior_weight * t * t;
+      unary.at<double>(i, k) = region + rest.at<double>(i, k);
     }
   }
   const std::vector<int> labels = closed_chain_labels(unary, s.search_smoothness);
@@ -258,7 +263,12 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   Points moved(prior.size());
   for (size_t i = 0; i < prior.size(); ++i) {
     const int k = labels[i];
-    const double t = k - range + parabola_offset(unary.ptr<double>(static_cast<int>(i)), k, k_count);
+    double local[3] = {0.0, 0.0, 0.0};
+    const double* c = sums.ptr<double>(static_cast<int>(i));
+    const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
+    for (int j = std::max(0, k - 1); j <= std::min(k_count - 1, k + 1); ++j)
+      local[j - k + 1] = 2.0 * c[j + 1] - c[lo] - c[hi] + rest.at<double>(static_cast<int>(i), j);
+    const double t = k - range + (k > 0 && k + 1 < k_count ? parabola_offset(local, 1, 3) : 0.0);
     // Like the segmentation's: corrections within its precision are left to the (sub-pixel) prediction.
     const double kept = std::abs(t) > s.segment_tolerance ? t - std::copysign(s.segment_tolerance, t) : 0.0;
     moved[i] = prior[i] + kept * normal[i];

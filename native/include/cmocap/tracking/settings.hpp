@@ -96,9 +96,10 @@ struct TrackSettings {
   // How far the colour evidence is read beyond the prediction, px: a candidate boundary is judged by the
   // samples between it and the prediction plus search_depth px on either side, and each normal's samples stop
   // where it leaves the predicted region inwards (a thin part's far side) or enters it outwards (a
-  // neighbouring part). 0: the whole +-range on every normal (the earlier search, which cut thin parts off
-  // where their far side looks like the surroundings). Measured on DAVIS, four orderings (docs/benchmarks.md).
-  double search_depth = 8.0;
+  // neighbouring part). 0 (default): the whole +-range on every normal. 8 keeps thin parts whose far side
+  // looks like the surroundings (a synthetic leg; one DAVIS step from the truth 0.868 -> 0.882), but tracked
+  // on DAVIS it is no better within noise (docs/benchmarks.md), so it is not the default.
+  double search_depth = 0.0;
   // Surroundings' colours: learned up to colour_band px outside the key contour, then blended in each frame
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
