@@ -236,16 +236,3 @@ TEST(BoundarySearch, KeepsAThinPartWhoseFarSideLooksLikeTheSurroundings) {
   s.search_depth = 0.0;
   EXPECT_LT(lowest(cmocap::search_boundary(scene.image, scene.outline, model, s).points), leg_end - 18.0);
 }
-
-TEST(BoundarySearch, TwoPointsOnOnePixelAreNotALoop) {
-  // A key snapped onto the boundary often puts two points on one pixel: that is no self-intersection, so the
-  // contour is not rebuilt and respaced (which would move the pair apart along the outline).
-  const cv::Mat image = disc_image();
-  cmocap::TrackSettings s;
-  Points key = ellipse(kCentre, kRadius - 0.5, kRadius - 0.5, 60);
-  key[11] = key[10];
-  const cmocap::BoundarySearch r = cmocap::search_boundary(image, key, cmocap::learn_boundary_colours(image, key, s), s);
-  ASSERT_TRUE(r.ok);
-  EXPECT_LT(glm::distance(r.points[10], r.points[11]), 1.0);
-  for (size_t i = 0; i < key.size(); ++i) EXPECT_LT(glm::distance(r.points[i], key[i]), 1.5) << "point " << i;
-}

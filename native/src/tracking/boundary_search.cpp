@@ -32,9 +32,7 @@ Points outward_normals(const Points& points) {
   return n;
 }
 
-// Whether segments (a, b) and (c, d) properly cross. Touching does not count: it does not turn the normals
-// inside out, and a key snapped onto the true boundary often has two points on one pixel, which would
-// otherwise be rebuilt and respaced off the parts it reaches (measured on DAVIS keys).
+// Whether segments (a, b) and (c, d) cross (touching counts).
 bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
   // The boxes first: most pairs of a contour's edges are far apart.
   if (std::min(a.x, b.x) > std::max(c.x, d.x) || std::min(c.x, d.x) > std::max(a.x, b.x) ||
@@ -42,7 +40,7 @@ bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
     return false;
   auto side = [](glm::dvec2 p, glm::dvec2 q, glm::dvec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
   const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
-  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0);
 }
 
 // A closed polygon is simple when no two non-adjacent edges cross. Edges in order of their leftmost x, each

@@ -98,7 +98,7 @@ struct TrackSettings {
   // where it leaves the predicted region inwards (a thin part's far side) or enters it outwards (a
   // neighbouring part). 0 (default): the whole +-range on every normal. 8 keeps thin parts whose far side
   // looks like the surroundings (a synthetic leg; one DAVIS step from the truth 0.868 -> 0.882), but tracked
-  // on DAVIS it is no better within noise (docs/benchmarks.md), so it is not the default.
+  // on DAVIS it gains only within noise and lowers the worst frames (docs/benchmarks.md): not the default.
   double search_depth = 0.0;
   // Surroundings' colours: learned up to colour_band px outside the key contour, then blended in each frame
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
