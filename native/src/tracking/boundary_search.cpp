@@ -74,6 +74,35 @@ double parabola_offset(const double* cost, int k, int k_count) {
   return std::clamp(0.5 * (cost[k - 1] - cost[k + 1]) / curvature, -0.5, 0.5);
 }
 
+// Samples nearer the point than this are not tested against the predicted region: its raster is ambiguous
+// within a px or two of the outline (px).
+constexpr int kRegionMargin = 3;
+
+// Zeroes the log ratios `q` (n x (2 range + 1), offset k - range along point i's outward normal at (map_x,
+// map_y)) beyond where each normal first leaves `region` inwards or first enters it outwards.
+void limit_to_region(cv::Mat& q, const cv::Mat& map_x, const cv::Mat& map_y, const cv::Mat& region, int range) {
+  const int k_count = q.cols;
+  for (int i = 0; i < q.rows; ++i) {
+    float* qi = q.ptr<float>(i);
+    const float* xs = map_x.ptr<float>(i);
+    const float* ys = map_y.ptr<float>(i);
+    const auto inside = [&](int k) {
+      const long x = std::lround(xs[k]), y = std::lround(ys[k]);
+      return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<uchar>(static_cast<int>(y), static_cast<int>(x)) != 0;
+    };
+    for (int k = range - kRegionMargin; k >= 0; --k)
+      if (!inside(k)) {
+        std::fill(qi, qi + k + 1, 0.0f);
+        break;
+      }
+    for (int k = range + kRegionMargin; k < k_count; ++k)
+      if (inside(k)) {
+        std::fill(qi + k, qi + k_count, 0.0f);
+        break;
+      }
+  }
+}
+
 }  // namespace
 
 Points untangle_contour(const Points& points, double spacing_weight, double even_spacing) {
@@ -147,6 +176,9 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
       const double x = static_cast<double>(map_x.at<float>(i, k)) + box.x, y = static_cast<double>(map_y.at<float>(i, k)) + box.y;
       if (x < -0.5 || y < -0.5 || x > bgr.cols - 0.5 || y > bgr.rows - 0.5) off_frame.at<uchar>(i, k) = 1, q.at<float>(i, k) = 0.0f;
     }
+  // The evidence stops where the normal leaves the predicted region inwards or enters it outwards (a thin
+  // part's far side, a neighbouring part): there it says nothing about this point's boundary.
+  if (s.search_depth > 0.0) limit_to_region(q, map_x, map_y, contour_region_mask(prior, true, 0.0, box), range);
   // Colours smoothed over about a px (binomial 1-2-1 across and along the normal) before differencing, as a
   // Gaussian blur of the frame would, at the cost of the samples only.
   cv::Mat centre, left, right, sides, colour;
@@ -163,20 +195,28 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   // beyond it like the surroundings (q > 0); an edge across the normal there lowers it; straying from the
   // prediction raises it.
   cv::Mat unary(n, k_count, CV_64F);
+  // For the sub-pixel fit: the prefix sums and the edge and prior terms. Candidates further from the
+  // prediction read further beyond it, so the fit compares a label's neighbours over the label's own window.
+  cv::Mat sums(n, k_count + 1, CV_64F), rest(n, k_count, CV_64F);
+  const int depth = s.search_depth > 0.0 ? std::max(1, static_cast<int>(std::lround(s.search_depth))) : k_count;
+  std::vector<double> cum(static_cast<size_t>(k_count + 1));
   for (int i = 0; i < n; ++i) {
     const float* qi = q.ptr<float>(i);
     const cv::Vec3f* ci = colour.ptr<cv::Vec3f>(i);
-    double total = 0.0;
-    for (int k = 0; k < k_count; ++k) total += qi[k];
-    double upto = 0.0;
+    // Evidence between the prediction and offset k, and up to search_depth px beyond either (prefix sums):
+    // far behind the prediction it is another part's.
+    cum[0] = 0.0;
+    for (int k = 0; k < k_count; ++k) cum[static_cast<size_t>(k + 1)] = cum[static_cast<size_t>(k)] + qi[k];
+    std::copy(cum.begin(), cum.end(), sums.ptr<double>(i));
     for (int k = 0; k < k_count; ++k) {
-      upto += qi[k];
-      const double region = upto - (total - upto);
+      const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
+      const double region = 2.0 * cum[static_cast<size_t>(k + 1)] - cum[static_cast<size_t>(lo)] - cum[static_cast<size_t>(hi)];
       double edge = 0.0;
       if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
         edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
       const double t = k - range;
-      unary.at<double>(i, k) = region - s.search_edge_weight * edge + s.search_prior_weight * t * t;
+      rest.at<double>(i, k) = -s.search_edge_weight * edge + s.search_prior_weight * t * t;
+      unary.at<double>(i, k) = region + rest.at<double>(i, k);
     }
   }
   const std::vector<int> labels = closed_chain_labels(unary, s.search_smoothness);
@@ -195,7 +235,12 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   Points moved(prior.size());
   for (size_t i = 0; i < prior.size(); ++i) {
     const int k = labels[i];
-    const double t = k - range + parabola_offset(unary.ptr<double>(static_cast<int>(i)), k, k_count);
+    double local[3] = {0.0, 0.0, 0.0};
+    const double* c = sums.ptr<double>(static_cast<int>(i));
+    const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
+    for (int j = std::max(0, k - 1); j <= std::min(k_count - 1, k + 1); ++j)
+      local[j - k + 1] = 2.0 * c[j + 1] - c[lo] - c[hi] + rest.at<double>(static_cast<int>(i), j);
+    const double t = k - range + (k > 0 && k + 1 < k_count ? parabola_offset(local, 1, 3) : 0.0);
     // Like the segmentation's: corrections within its precision are left to the (sub-pixel) prediction.
     const double kept = std::abs(t) > s.segment_tolerance ? t - std::copysign(s.segment_tolerance, t) : 0.0;
     moved[i] = prior[i] + kept * normal[i];
