@@ -76,17 +76,22 @@ void Sweep::restart(size_t i, const Points& points) {
 
 void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
                            std::vector<std::vector<cv::Point2f>>& corners) {
-  // Once for all these contours: the pyramids, then every contour's corners (in parallel) and their LK in
-  // one batch per LK setting (each corner once, OpenCV parallel over corners).
+  // Once for all these contours: the pyramids, while (in parallel) every contour's corners are picked in
+  // frame a (largest contours first), then their LK in one batch per LK setting (each corner once, OpenCV
+  // parallel over corners). The pyramids are one task (a's is usually left from the step before).
   std::vector<size_t> predicting;
   for (size_t i : stepped)
-    if (legs_[i].settings.predict_motion) {
-      predicting.push_back(i);
-      a.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
-      b.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+    if (legs_[i].settings.predict_motion) predicting.push_back(i);
+  std::stable_sort(predicting.begin(), predicting.end(), [&](size_t p, size_t q) { return box_area(p) > box_area(q); });
+  parallel(predicting.size() + 1, [&](size_t k) {
+    if (k == 0) {
+      for (size_t i : predicting) {
+        a.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+        b.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+      }
+      return;
     }
-  parallel(predicting.size(), [&](size_t k) {
-    const size_t i = predicting[k];
+    const size_t i = predicting[k - 1];
     corners[i] = motion_corners(a, runs_[i].current, runs_[i].closed, runs_[i].settings);
   });
   std::map<LkParameters, std::pair<size_t, std::vector<cv::Point2f>>> batches;  // a leg with the settings, corners
