@@ -204,3 +204,38 @@ TEST(TrackingShared, BadInputRaisesBeforeAnyWork) {
   EXPECT_THROW(cmocap::track_contours(frames, contours), cmocap::InvalidArgument);
   EXPECT_TRUE(cmocap::track_contours(frames, {}).empty());
 }
+
+namespace {
+
+// Frames of which one cannot be read.
+class BrokenFrames : public cmocap::FrameProvider {
+ public:
+  BrokenFrames(std::vector<cv::Mat> frames, int broken) : frames_(std::move(frames)), broken_(broken) {}
+  int frame_count() const override { return static_cast<int>(frames_.size()); }
+  cv::Size frame_size() const override { return frames_.front().size(); }
+  cv::Mat frame(int index) override {
+    cmocap::check_frame_index(index, frame_count());
+    if (index == broken_) throw cmocap::IoError("frame " + std::to_string(index) + " cannot be decoded");
+    return frames_[static_cast<size_t>(index)];
+  }
+
+ private:
+  std::vector<cv::Mat> frames_;
+  int broken_;
+};
+
+}  // namespace
+
+TEST(TrackingShared, AFrameThatFailsToLoadLeavesNoStaleFrameBehind) {
+  const std::vector<cv::Mat> images = two_objects(3);
+  BrokenFrames frames(images, 2);
+  cmocap::SharedFrames shared(frames);
+  shared.get(0);
+  shared.get(1, 0);
+  EXPECT_THROW(shared.get(2, 1), cmocap::IoError);  // evicts frame 0's slot, then fails
+  // Frame 0 again (a correction there after the error): loaded afresh, not an emptied slot.
+  const cmocap::SharedFrame& again = shared.get(0, 1);
+  EXPECT_EQ(again.index(), 0);
+  ASSERT_FALSE(again.bgr().empty());
+  EXPECT_EQ(cv::norm(again.bgr(), images[0], cv::NORM_INF), 0.0);
+}

@@ -23,6 +23,7 @@ void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& sca
   flows_.clear();
   bgr_.release();
   grey_.release();
+  index_ = -1;  // until loaded: a load that throws leaves an empty slot, not a stale one
   if (scale.identity()) {
     // Read-only views of the provider's images: no copies (the reference counts keep them alive).
     bgr_ = frames.frame(index);
