@@ -107,9 +107,8 @@ TEST(RegionGrowth, ReachesOnlyGrowReachBeyondTheContour) {
   EXPECT_GT(lowest(g.points), kCentre.y + kRy + 5.0);
 }
 
-// Growing from the ellipse on scene(bar_colour) changes nothing.
-void expect_no_growth(cv::Scalar bar_colour) {
-  const cv::Mat image = scene(bar_colour);
+// Growing from the ellipse on `image` changes nothing.
+void expect_no_growth(const cv::Mat& image) {
   const Points start = ellipse(80);
   const cmocap::TrackSettings s = reaching(0.5);
   const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
@@ -118,11 +117,11 @@ void expect_no_growth(cv::Scalar bar_colour) {
 }
 
 TEST(RegionGrowth, DoesNotGrowIntoColoursThatAreNotTheObjects) {
-  expect_no_growth({60, 170, 60});  // a green bar: neither the body's nor the background's colours
+  expect_no_growth(scene({60, 170, 60}));  // a green bar: neither the body's nor the background's colours
 }
 
 TEST(RegionGrowth, LeavesAContourOnItsWholeObjectAsItIs) {
-  expect_no_growth({170, 160, 60});  // no leg: the bar is background
+  expect_no_growth(scene({170, 160, 60}));  // no leg: the bar is background
 }
 
 TEST(RegionGrowth, LeavesOutALookAlikeApartFromTheRegion) {
@@ -131,11 +130,7 @@ TEST(RegionGrowth, LeavesOutALookAlikeApartFromTheRegion) {
   const cv::Mat skin = tracking_scenes::texture(image.size(), {40, 70, 190}, 60.0, 4);
   const cv::Rect patch(100, 138, 40, 20);
   skin(patch).copyTo(image(patch));
-  const Points start = ellipse(80);
-  const cmocap::TrackSettings s = reaching(0.5);
-  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
-  EXPECT_EQ(g.grown, 0.0);
-  for (size_t i = 0; i < start.size(); ++i) EXPECT_EQ(g.points[i], start[i]);
+  expect_no_growth(image);
 }
 
 TEST(RegionGrowth, TrackingFromAContourThatMissedTheLegFindsIt) {

@@ -54,14 +54,19 @@ struct Chain {
             glm::distance(boundary[static_cast<size_t>(((j - d) % m + m) % m)], boundary[static_cast<size_t>(j)]);
   }
 
+  // The measured chord ending at sample j over `delta` samples (delta_min <= delta <= delta_max); the ones
+  // for delta - 1, delta - 2, ... lie just before it.
+  const double* chord(long j, long delta) const {
+    const long m = static_cast<long>(boundary.size());
+    return &chords[static_cast<size_t>((((j % m) + m) % m) * (delta_max - delta_min + 1) + delta - delta_min)];
+  }
+
   // Neighbours keep their predicted distance (chord, not arc: skipping a spurious detour of the boundary is free).
   double pair(long j_prev, long j, double expected) const {
     const long delta = j - j_prev;
     if (delta < 1) return kInf;
-    const long m = static_cast<long>(boundary.size());
-    const double chord = delta > delta_max ? glm::distance(at(j_prev), at(j))
-                                           : chords[static_cast<size_t>((((j % m) + m) % m) * (delta_max - delta_min + 1) + delta - delta_min)];
-    const double dev = chord - expected;
+    const double chord_length = delta > delta_max ? glm::distance(at(j_prev), at(j)) : *chord(j, delta);
+    const double dev = chord_length - expected;
     return lambda * dev * dev;
   }
 
@@ -81,16 +86,15 @@ struct Chain {
       const double expected = (1.0 - evenness) * glm::distance(predicted[i], predicted[i - 1]) + evenness * even_gap;
       const glm::dvec2* here = &candidate[i * w];
       const long step = base[i] - base[i - 1];  // j - j_prev = step + a - p must be at least 1
-      const long span = delta_max - delta_min + 1;
       for (int a = 0; a < width; ++a) {
         double best = kInf;
         int arg = 0;
-        const double* chord = &chords[static_cast<size_t>((((base[i] + a) % m + m) % m) * span + step + a - delta_min)];
+        const double* chords_to_a = chord(base[i] + a, step + a);
         // Only p with delta = step + a - p >= 1; unreachable candidates cost infinity and never win. The sums
         // first (they vectorise), then the minimum.
         const int p_end = static_cast<int>(std::min<long>(width, step + a));
         for (int p = 0; p < p_end; ++p) {
-          const double dev = chord[-p] - expected;
+          const double dev = chords_to_a[-p] - expected;
           total_cost[p] = cost[p] + lambda * dev * dev;
         }
         // The first minimum, as a running "c < best" would keep.

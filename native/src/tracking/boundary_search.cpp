@@ -199,18 +199,21 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   // prediction read further beyond it, so the fit compares a label's neighbours over the label's own window.
   cv::Mat sums(n, k_count + 1, CV_64F), rest(n, k_count, CV_64F);
   const int depth = s.search_depth > 0.0 ? std::max(1, static_cast<int>(std::lround(s.search_depth))) : k_count;
-  std::vector<double> cum(static_cast<size_t>(k_count + 1));
+  // The region term of a boundary at offset k, from a row of prefix sums `cum` of the evidence: samples up to
+  // k against those beyond it, read between the prediction and k and up to search_depth px beyond either
+  // (far behind the prediction the evidence is another part's). `window` is the k whose reach is used.
+  const auto region_term = [&](const double* cum, int k, int window) {
+    const int lo = std::max(0, std::min(window, range) + 1 - depth), hi = std::min(k_count, std::max(window, range) + 1 + depth);
+    return 2.0 * cum[k + 1] - cum[lo] - cum[hi];
+  };
   for (int i = 0; i < n; ++i) {
     const float* qi = q.ptr<float>(i);
     const cv::Vec3f* ci = colour.ptr<cv::Vec3f>(i);
-    // Evidence between the prediction and offset k, and up to search_depth px beyond either (prefix sums):
-    // far behind the prediction it is another part's.
+    double* cum = sums.ptr<double>(i);
     cum[0] = 0.0;
-    for (int k = 0; k < k_count; ++k) cum[static_cast<size_t>(k + 1)] = cum[static_cast<size_t>(k)] + qi[k];
-    std::copy(cum.begin(), cum.end(), sums.ptr<double>(i));
+    for (int k = 0; k < k_count; ++k) cum[k + 1] = cum[k] + qi[k];
     for (int k = 0; k < k_count; ++k) {
-      const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
-      const double region = 2.0 * cum[static_cast<size_t>(k + 1)] - cum[static_cast<size_t>(lo)] - cum[static_cast<size_t>(hi)];
+      const double region = region_term(cum, k, k);
       double edge = 0.0;
       if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
         edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
@@ -236,10 +239,8 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
   for (size_t i = 0; i < prior.size(); ++i) {
     const int k = labels[i];
     double local[3] = {0.0, 0.0, 0.0};
-    const double* c = sums.ptr<double>(static_cast<int>(i));
-    const int lo = std::max(0, std::min(k, range) + 1 - depth), hi = std::min(k_count, std::max(k, range) + 1 + depth);
     for (int j = std::max(0, k - 1); j <= std::min(k_count - 1, k + 1); ++j)
-      local[j - k + 1] = 2.0 * c[j + 1] - c[lo] - c[hi] + rest.at<double>(static_cast<int>(i), j);
+      local[j - k + 1] = region_term(sums.ptr<double>(static_cast<int>(i)), j, k) + rest.at<double>(static_cast<int>(i), j);
     const double t = k - range + (k > 0 && k + 1 < k_count ? parabola_offset(local, 1, 3) : 0.0);
     // Like the segmentation's: corrections within its precision are left to the (sub-pixel) prediction.
     const double kept = std::abs(t) > s.segment_tolerance ? t - std::copysign(s.segment_tolerance, t) : 0.0;

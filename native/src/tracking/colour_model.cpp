@@ -112,7 +112,6 @@ std::vector<float> ratio_table(const ColourModel& model) {
   return table;
 }
 
-
 }  // namespace
 
 LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
@@ -126,7 +125,6 @@ std::vector<uchar> LogRatioTable::below(float threshold) const {
   for (size_t k = 0; k < table_.size(); ++k) out[k] = table_[k] < threshold ? 255 : 0;
   return out;
 }
-
 
 cv::Mat sample_outside_log_ratio(const LogRatioTable& table, const cv::Mat& bgr, const cv::Mat& map_x,
                                  const cv::Mat& map_y) {

@@ -52,12 +52,16 @@ bool Sweep::covers(const Leg& leg, int frame) const {
   return (frame - leg.first) * dir_ >= 0 && (leg.last - frame) * dir_ >= 0;
 }
 
-double Sweep::box_area(size_t i) const {
-  const Points& p = runs_.at(i).current;
-  if (p.empty()) return 0.0;
-  glm::dvec2 lo = p[0], hi = p[0];
-  for (const auto& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
-  return (hi.x - lo.x) * (hi.y - lo.y);
+void Sweep::largest_first(std::vector<size_t>& legs) const {
+  std::vector<std::pair<double, size_t>> by_area;
+  for (size_t i : legs) {
+    const Points& p = runs_.at(i).current;
+    glm::dvec2 lo = p.empty() ? glm::dvec2(0.0) : p[0], hi = lo;
+    for (const auto& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
+    by_area.emplace_back(-(hi.x - lo.x) * (hi.y - lo.y), i);
+  }
+  std::stable_sort(by_area.begin(), by_area.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (size_t k = 0; k < legs.size(); ++k) legs[k] = by_area[k].second;
 }
 
 bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
@@ -82,7 +86,7 @@ void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<siz
   std::vector<size_t> predicting;
   for (size_t i : stepped)
     if (legs_[i].settings.predict_motion) predicting.push_back(i);
-  std::stable_sort(predicting.begin(), predicting.end(), [&](size_t p, size_t q) { return box_area(p) > box_area(q); });
+  largest_first(predicting);
   parallel(predicting.size() + 1, [&](size_t k) {
     if (k == 0) {
       for (size_t i : predicting) {
@@ -133,7 +137,7 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
     prepare_motion(a, b, legs, corners);
   }
   // Largest contours first: with several threads the last one to finish is then a small one.
-  std::stable_sort(active.begin(), active.end(), [&](size_t a, size_t b) { return box_area(a) > box_area(b); });
+  largest_first(active);
   parallel(active.size(), [&](size_t k) {
     const size_t i = active[k];
     const auto [a, b] = frames.at(scale_[i]);

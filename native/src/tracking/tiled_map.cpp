@@ -50,28 +50,25 @@ const float* TiledMap::pixel(int x, int y) const {
   return tile(tx, ty).ptr<float>(y - ty * tile_) + (x - tx * tile_) * channels_;
 }
 
-void TiledMap::bilinear(double x, double y, float* out) const {
+TiledMap::Taps TiledMap::taps(double x, double y) const {
   const double cx = std::clamp(x, 0.0, grey_.cols - 1.0), cy = std::clamp(y, 0.0, grey_.rows - 1.0);
   const int x0 = static_cast<int>(cx), y0 = static_cast<int>(cy);
   const int x1 = std::min(x0 + 1, grey_.cols - 1), y1 = std::min(y0 + 1, grey_.rows - 1);
-  const double ax = cx - x0, ay = cy - y0;
-  const float *p00 = pixel(x0, y0), *p10 = pixel(x1, y0), *p01 = pixel(x0, y1), *p11 = pixel(x1, y1);
-  for (int c = 0; c < channels_; ++c) {
-    const double top = (1 - ax) * p00[c] + ax * p10[c];
-    const double bottom = (1 - ax) * p01[c] + ax * p11[c];
-    out[c] = static_cast<float>((1 - ay) * top + ay * bottom);
-  }
+  return {{pixel(x0, y0), pixel(x1, y0), pixel(x0, y1), pixel(x1, y1)}, cx - x0, cy - y0};
 }
 
-float TiledMap::bilinear(double x, double y, int c) const {
-  const double cx = std::clamp(x, 0.0, grey_.cols - 1.0), cy = std::clamp(y, 0.0, grey_.rows - 1.0);
-  const int x0 = static_cast<int>(cx), y0 = static_cast<int>(cy);
-  const int x1 = std::min(x0 + 1, grey_.cols - 1), y1 = std::min(y0 + 1, grey_.rows - 1);
-  const double ax = cx - x0, ay = cy - y0;
-  const double top = (1 - ax) * at(x0, y0, c) + ax * at(x1, y0, c);
-  const double bottom = (1 - ax) * at(x0, y1, c) + ax * at(x1, y1, c);
+float TiledMap::Taps::blend(int c) const {
+  const double top = (1 - ax) * p[0][c] + ax * p[1][c];
+  const double bottom = (1 - ax) * p[2][c] + ax * p[3][c];
   return static_cast<float>((1 - ay) * top + ay * bottom);
 }
+
+void TiledMap::bilinear(double x, double y, float* out) const {
+  const Taps t = taps(x, y);
+  for (int c = 0; c < channels_; ++c) out[c] = t.blend(c);
+}
+
+float TiledMap::bilinear(double x, double y, int c) const { return taps(x, y).blend(c); }
 
 void TiledMap::for_each_tile(cv::Rect box, const std::function<void(const cv::Mat&, cv::Rect)>& visit,
                              const std::function<bool(cv::Rect)>& wanted) const {

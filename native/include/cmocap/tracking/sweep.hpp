@@ -41,7 +41,8 @@ class Sweep {
 
  private:
   bool covers(const Leg& leg, int frame) const;  // first <= frame <= last in the direction
-  double box_area(size_t i) const;  // of contour i's current points (working px): its step's cost, roughly
+  // Orders legs by the box of their current points (working px: a step's cost, roughly), largest first.
+  void largest_first(std::vector<size_t>& legs) const;
   SharedFrames& frames_of(size_t i) { return shared_.at(scale_[i]); }
   // The frame-level work of one scale's stepping legs from frame a to b: pyramids, corners, LK batches.
   void prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,

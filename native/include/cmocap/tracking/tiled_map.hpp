@@ -46,6 +46,13 @@ class TiledMap {
  private:
   const cv::Mat& tile(int tx, int ty) const;
   const float* pixel(int x, int y) const;  // the channels of pixel (x, y), inside the frame
+  // The four pixels around a point (clamped to the frame) and its place between them: every bilinear read.
+  struct Taps {
+    const float* p[4];  // (x0, y0), (x1, y0), (x0, y1), (x1, y1)
+    double ax, ay;
+    float blend(int c) const;
+  };
+  Taps taps(double x, double y) const;
 
   cv::Mat grey_;
   int channels_, margin_, tile_, tiles_x_, tiles_y_;
