@@ -13,6 +13,10 @@ is a temporary folder of links to the sequence's files, renumbered. --size resam
 and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tracker's results hold there
 (the protocol's tolerance grows with the image diagonal).
 
+--keys-from-masks (a diagnostic, not the protocol): each assisted segment starts from the key frame's mask
+outline (as frame 0's) instead of the protocol's snapped points, to measure how much of the assisted score
+the keys themselves cost.
+
 --set overrides TrackSettings fields (snake.name for SnakeSettings), e.g. --set segment=0 --set snake.iterations=5.
 Skips (exit 0) when ../shared is absent.
 """
@@ -76,11 +80,15 @@ def make_settings(cmocap, overrides):
     return settings
 
 
-def cmocap_tracker(cmocap, settings, confidences):
+def cmocap_tracker(cmocap, settings, confidences, key_outlines=None):
+    """The protocol's track_segment for cmocap; with key_outlines (frame -> mask) a segment starting at a
+    later frame starts from that frame's mask outline instead of the given points."""
     import cv2
     cache = {}
 
     def track_segment(frame_paths, start, end, points):
+        if key_outlines is not None and start > 0:
+            points = key_outlines(start, len(points))
         key = tuple(frame_paths)
         if key not in cache:
             cache.clear()
@@ -102,6 +110,8 @@ def main():
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    ap.add_argument("--keys-from-masks", action="store_true",
+                    help="diagnostic: start assisted segments from the key's mask outline, not the snapped points")
     args = ap.parse_args()
     if not (SHARED / "eval" / "contour_protocol.py").exists() or not pathlib.Path(args.sequence).is_dir():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
@@ -117,6 +127,10 @@ def main():
     from contour_mocap import cmocap
 
     settings = make_settings(cmocap, args.set)
+    key_outlines = None
+    if args.keys_from_masks:
+        _, masks = cp.load_sequence(args.sequence)
+        key_outlines = lambda frame, n: cp.initial_contour(masks[frame], n)  # noqa: E731
     trackers = {"cmocap": None}
     if not args.no_baselines:
         trackers.update({"copy": cp._baseline("copy"), "lk": cp._baseline("lk")})
@@ -124,7 +138,7 @@ def main():
     for name in trackers:
         for keys in (0, 10):
             c = {}
-            fn = cmocap_tracker(cmocap, settings, c) if name == "cmocap" else trackers[name]
+            fn = cmocap_tracker(cmocap, settings, c, key_outlines) if name == "cmocap" else trackers[name]
             t0 = time.perf_counter()
             r = cp.run(fn, args.sequence, key_every=keys)
             r["seconds"] = time.perf_counter() - t0
