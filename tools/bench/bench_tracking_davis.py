@@ -5,13 +5,18 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
-        [--variant reversed|every2|reversed-every2] [--size WxH]
+        [--variant reversed|every2|reversed-every2] [--size WxH] [--perturb shake|flicker]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second frame (twice the motion per step). The variant
 is a temporary folder of links to the sequence's files, renumbered. --size resamples the frames (bicubic)
 and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tracker's results hold there
 (the protocol's tolerance grows with the image diagonal).
+
+--perturb checks robustness to what other footage has and this clip lacks: `shake` moves each frame (and
+its mask) by a random offset of up to 2.5 % of the image width in x and y (a hand-held camera; seeded,
+borders reflected), `flicker` scales each frame's brightness by a random gain in [0.8, 1.2] (exposure
+flicker). Frames are rewritten as JPEG (quality 95).
 
 --keys-from-masks (a diagnostic, not the protocol): each assisted segment starts from the key frame's mask
 outline (as frame 0's) instead of the protocol's snapped points, to measure how much of the assisted score
@@ -63,6 +68,31 @@ def resized_sequence(seq_dir, size, workdir):
     return str(out)
 
 
+def perturbed_sequence(seq_dir, kind, workdir, seed=0):
+    """A copy of seq_dir with every frame (and mask) perturbed by `kind` (see --perturb), reproducibly."""
+    import cv2
+    import numpy as np
+    seq = pathlib.Path(seq_dir)
+    out = pathlib.Path(workdir) / f"{seq.name}-{kind}"
+    frames, masks = sorted((seq / "frames").glob("*.jpg")), sorted((seq / "masks").glob("*.png"))
+    rng = np.random.default_rng(seed)
+    (out / "frames").mkdir(parents=True)
+    (out / "masks").mkdir(parents=True)
+    for k, (f, m) in enumerate(zip(frames, masks)):
+        image, mask = cv2.imread(str(f)), cv2.imread(str(m), cv2.IMREAD_GRAYSCALE)
+        if kind == "shake" and k > 0:
+            reach = 0.025 * image.shape[1]
+            shift = np.float32([[1, 0, rng.uniform(-reach, reach)], [0, 1, rng.uniform(-reach, reach)]])
+            size = (image.shape[1], image.shape[0])
+            image = cv2.warpAffine(image, shift, size, flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REFLECT)
+            mask = cv2.warpAffine(mask, shift, size, flags=cv2.INTER_NEAREST, borderValue=0)
+        elif kind == "flicker" and k > 0:
+            image = cv2.convertScaleAbs(image, alpha=rng.uniform(0.8, 1.2))
+        cv2.imwrite(str(out / "frames" / f.name), image, [cv2.IMWRITE_JPEG_QUALITY, 95])
+        cv2.imwrite(str(out / "masks" / m.name), mask)
+    return str(out)
+
+
 def make_settings(cmocap, overrides):
     settings = cmocap.TrackSettings()
     for item in overrides:
@@ -109,6 +139,7 @@ def main():
     ap.add_argument("--no-baselines", action="store_true")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
+    ap.add_argument("--perturb", choices=["shake", "flicker"], help="perturb every frame (see above)")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     ap.add_argument("--keys-from-masks", action="store_true",
                     help="diagnostic: start assisted segments from the key's mask outline, not the snapped points")
@@ -121,6 +152,8 @@ def main():
         args.sequence = variant_sequence(args.sequence, args.variant, workdir.name)
     if args.size:
         args.sequence = resized_sequence(args.sequence, tuple(int(v) for v in args.size.split("x")), workdir.name)
+    if args.perturb:
+        args.sequence = perturbed_sequence(args.sequence, args.perturb, workdir.name)
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     import numpy as np
