@@ -183,3 +183,15 @@ TEST(SphericalPolygon, RejectsDegeneratePolygons) {
   EXPECT_THROW(SphericalPolygon({{1, 0, 0}, {1, 0, 0}, {0, 0, 1}}), cmocap::InvalidArgument);
   EXPECT_THROW(SphericalPolygon({{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}}), cmocap::InvalidArgument);
 }
+
+// A vertex exactly on a non-adjacent edge (found by the rig loader's fuzzer): before, it passed, and the same
+// polygon written and read back (renormalised by a few ulps) was rejected as crossing.
+TEST(SphericalPolygon, RejectsAVertexOnAnotherEdge) {
+  const std::vector<glm::dvec3> touching{{0.6, 0.9, 0.3}, {0.3, 0.9, -0.3}, {-0.2, 0.9, 0.3}, {-0.3, 0.9, 0.3}};
+  EXPECT_THROW(SphericalPolygon{touching}, cmocap::InvalidArgument);
+  // Moved clear of the edge it is accepted, and stays accepted when renormalised.
+  std::vector<glm::dvec3> clear = touching;
+  clear[2] = {-0.2, 0.9, 0.2};
+  const SphericalPolygon polygon(clear);
+  EXPECT_NO_THROW(SphericalPolygon{polygon.vertices()});
+}
