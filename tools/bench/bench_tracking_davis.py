@@ -5,7 +5,7 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
-        [--variant reversed|every2|reversed-every2] [--size WxH] [--perturb shake|flicker]
+        [--variant reversed|every2|reversed-every2] [--size WxH] [--perturb shake|flicker|darken|brighten]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second frame (twice the motion per step). The variant
@@ -16,7 +16,8 @@ and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tra
 --perturb checks robustness to what other footage has and this clip lacks: `shake` moves each frame (and
 its mask) by a random offset of up to 2.5 % of the image width in x and y (a hand-held camera; seeded,
 borders reflected), `flicker` scales each frame's brightness by a random gain in [0.8, 1.2] (exposure
-flicker). Frames are rewritten as JPEG (quality 95).
+flicker), `darken` / `brighten` by a gain going steadily from 1 at the first frame to 0.7 / 1.3 at the last
+(a cloud, auto exposure; brightening clips). Frames are rewritten as JPEG (quality 95).
 
 --keys-from-masks (a diagnostic, not the protocol): each assisted segment starts from the key frame's mask
 outline (as frame 0's) instead of the protocol's snapped points, to measure how much of the assisted score
@@ -88,6 +89,9 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0):
             mask = cv2.warpAffine(mask, shift, size, flags=cv2.INTER_NEAREST, borderValue=0)
         elif kind == "flicker" and k > 0:
             image = cv2.convertScaleAbs(image, alpha=rng.uniform(0.8, 1.2))
+        elif kind in ("darken", "brighten"):
+            end = 0.7 if kind == "darken" else 1.3
+            image = cv2.convertScaleAbs(image, alpha=1.0 + (end - 1.0) * k / max(len(frames) - 1, 1))
         cv2.imwrite(str(out / "frames" / f.name), image, [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / m.name), mask)
     return str(out)
@@ -139,7 +143,8 @@ def main():
     ap.add_argument("--no-baselines", action="store_true")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker"], help="perturb every frame (see above)")
+    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten"],
+                    help="perturb every frame (see above)")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     ap.add_argument("--keys-from-masks", action="store_true",
                     help="diagnostic: start assisted segments from the key's mask outline, not the snapped points")
