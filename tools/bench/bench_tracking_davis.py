@@ -115,8 +115,8 @@ def make_settings(cmocap, overrides):
 
 
 def cmocap_tracker(cmocap, settings, confidences, key_outlines=None):
-    """The protocol's track_segment for cmocap; with key_outlines (frame -> mask) a segment starting at a
-    later frame starts from that frame's mask outline instead of the given points."""
+    """The protocol's track_segment for cmocap; with key_outlines(frame, n), a segment starting at a later
+    frame starts from the n points it returns (that frame's mask outline) instead of the given points."""
     import cv2
     cache = {}
 
@@ -168,7 +168,9 @@ def main():
     key_outlines = None
     if args.keys_from_masks:
         _, masks = cp.load_sequence(args.sequence)
-        key_outlines = lambda frame, n: cp.initial_contour(masks[frame], n)  # noqa: E731
+
+        def key_outlines(frame, n):
+            return cp.initial_contour(masks[frame], n)
     trackers = {"cmocap": None}
     if not args.no_baselines:
         trackers.update({"copy": cp._baseline("copy"), "lk": cp._baseline("lk")})

@@ -49,10 +49,11 @@ glm::dvec3 nearest_on_arc(const glm::dvec3& p, const glm::dvec3& a, const glm::d
 // same way after the directions are written and read back (renormalised, they move by a few ulps).
 constexpr double kTouching = 1e-7;
 
-// Whether non-adjacent minor arcs ab and cd cross or come within kTouching of each other.
-bool arcs_meet(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& d) {
+// Whether non-adjacent minor arcs ab and cd (unit plane normals n_ab, n_cd) cross or come within kTouching
+// of each other.
+bool arcs_meet(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& n_ab, const glm::dvec3& c,
+               const glm::dvec3& d, const glm::dvec3& n_cd) {
   if (arcs_cross(a, b, c, d)) return true;
-  const glm::dvec3 n_ab = glm::normalize(glm::cross(a, b)), n_cd = glm::normalize(glm::cross(c, d));
   for (const auto& [p, x, y, n] : {std::tuple{c, a, b, n_ab}, std::tuple{d, a, b, n_ab}, std::tuple{a, c, d, n_cd},
                                    std::tuple{b, c, d, n_cd}})
     if (angle_between(p, nearest_on_arc(p, x, y, n)) < kTouching) return true;
@@ -84,7 +85,8 @@ SphericalPolygon::SphericalPolygon(std::vector<glm::dvec3> vertices) : vertices_
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
-      if (arcs_meet(vertices_[i], vertices_[i + 1], vertices_[j], vertices_[(j + 1) % n]))
+      if (arcs_meet(vertices_[i], vertices_[i + 1], edge_normals_[i], vertices_[j], vertices_[(j + 1) % n],
+                    edge_normals_[j]))
         throw InvalidArgument("edges " + std::to_string(i) + " and " + std::to_string(j) +
                               " cross or touch: the polygon is not simple");
     }
