@@ -5,10 +5,12 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
-        [--variant reversed|every2|reversed-every2] [--size WxH] [--perturb shake|flicker|darken|brighten]
+        [--variant reversed|every2|reversed-every2|every3|reversed-every3] [--size WxH]
+        [--perturb shake|flicker|darken|brighten|occlude] [--occluder-width SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
-the object growing instead of shrinking) and/or every second frame (twice the motion per step). The variant
+the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
+per step, a galloping animal). The variant
 is a temporary folder of links to the sequence's files, renumbered. --size resamples the frames (bicubic)
 and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tracker's results hold there
 (the protocol's tolerance grows with the image diagonal).
@@ -17,7 +19,10 @@ and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tra
 its mask) by a random offset of up to 2.5 % of the image width in x and y (a hand-held camera; seeded,
 borders reflected), `flicker` scales each frame's brightness by a random gain in [0.8, 1.2] (exposure
 flicker), `darken` / `brighten` by a gain going steadily from 1 at the first frame to 0.7 / 1.3 at the last
-(a cloud, auto exposure; brightening clips). Frames are rewritten as JPEG (quality 95).
+(a cloud, auto exposure; brightening clips), `occlude` passes a post in front: a dark bark-textured vertical
+bar --occluder-width of the image width wide (default 0.05) crossing from left to right over the middle half
+of the clip, removed from the masks where it hides the object (a tree or pole between camera and animal).
+Frames are rewritten as JPEG (quality 95).
 
 --keys-from-masks (a diagnostic, not the protocol): each assisted segment starts from the key frame's mask
 outline (as frame 0's) instead of the protocol's snapped points, to measure how much of the assisted score
@@ -46,8 +51,8 @@ def variant_sequence(seq_dir, variant, workdir):
     order = list(range(len(frames)))
     if variant.startswith("reversed"):
         order.reverse()
-    if variant.endswith("every2"):
-        order = order[::2]
+    if variant.endswith(("every2", "every3")):
+        order = order[::int(variant[-1])]
     out = pathlib.Path(workdir) / f"{seq.name}-{variant}"
     for sub, files in (("frames", frames), ("masks", masks)):
         (out / sub).mkdir(parents=True)
@@ -69,7 +74,32 @@ def resized_sequence(seq_dir, size, workdir):
     return str(out)
 
 
-def perturbed_sequence(seq_dir, kind, workdir, seed=0):
+def occluded(image, mask, k, count, share):
+    """Frame k of `count` with a post passing in front: a dark textured vertical bar `share` of the image width
+    wide, crossing it from left to right over the middle half of the clip (the mask loses what it hides)."""
+    import cv2
+    import numpy as np
+    h, w = mask.shape
+    first, last = count // 4, (3 * count) // 4
+    if not first <= k <= last:
+        return image, mask
+    width = max(1, int(round(share * w)))
+    left = int(round(-width + (w + width) * (k - first) / max(last - first, 1)))
+    x0, x1 = max(0, left), min(w, left + width)
+    if x1 <= x0:
+        return image, mask
+    # Bark: smooth random blotches, the same on every frame (the post moves, its texture with it).
+    rng = np.random.default_rng(1000)
+    bark = cv2.GaussianBlur(rng.normal(0, 1, (h, width)), (0, 0), 2.0)
+    bark = 70 + 30 * bark / bark.std()
+    bark = bark[:, x0 - left:x1 - left]
+    image, mask = image.copy(), mask.copy()
+    image[:, x0:x1] = np.clip(np.stack([bark * 0.8, bark * 0.9, bark], -1), 0, 255).astype(np.uint8)
+    mask[:, x0:x1] = 0
+    return image, mask
+
+
+def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
     """A copy of seq_dir with every frame (and mask) perturbed by `kind` (see --perturb), reproducibly."""
     import cv2
     import numpy as np
@@ -92,6 +122,8 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0):
         elif kind in ("darken", "brighten"):
             end = 0.7 if kind == "darken" else 1.3
             image = cv2.convertScaleAbs(image, alpha=1.0 + (end - 1.0) * k / max(len(frames) - 1, 1))
+        elif kind == "occlude":
+            image, mask = occluded(image, mask, k, len(frames), occluder)
         cv2.imwrite(str(out / "frames" / f.name), image, [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / m.name), mask)
     return str(out)
@@ -141,10 +173,12 @@ def main():
     ap.add_argument("--plot", default=str(ROOT / "docs" / "images" / "tracking_davis_f.png"))
     ap.add_argument("--json", help="write the full results here")
     ap.add_argument("--no-baselines", action="store_true")
-    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
+    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten"],
+    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude"],
                     help="perturb every frame (see above)")
+    ap.add_argument("--occluder-width", type=float, default=0.05,
+                    help="--perturb occlude: the post's width as a share of the image width")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     ap.add_argument("--keys-from-masks", action="store_true",
                     help="diagnostic: start assisted segments from the key's mask outline, not the snapped points")
@@ -158,7 +192,7 @@ def main():
     if args.size:
         args.sequence = resized_sequence(args.sequence, tuple(int(v) for v in args.size.split("x")), workdir.name)
     if args.perturb:
-        args.sequence = perturbed_sequence(args.sequence, args.perturb, workdir.name)
+        args.sequence = perturbed_sequence(args.sequence, args.perturb, workdir.name, occluder=args.occluder_width)
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     import numpy as np
