@@ -176,6 +176,10 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Growth smaller than this fraction of the enclosed area leaves the contour as it is. Default 0.01.")
       .def_readwrite("grow_every_frame", &TrackSettings::grow_every_frame,
                      "Grow the same way after every frame's boundary search (with the key's colours). Default True.")
+      .def_readwrite("reacquire_ratio", &TrackSettings::reacquire_ratio,
+                     "Occluders: when a frame's region keeps less than this share of the area of the contour as it "
+                     "was when last as large (moved on by the global motion), the clearly object-coloured parts "
+                     "inside that contour are joined back; 0 turns it off. Default 0.8.")
       .def_readwrite("segment", &TrackSettings::segment,
                      "Closed contours: refine onto the object by GrabCut in a band. Default True.")
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")

@@ -5,6 +5,7 @@
 
 #include "cmocap/contours/propagate.hpp"
 #include "cmocap/tracking/motion.hpp"
+#include "cmocap/tracking/reacquire.hpp"
 #include "cmocap/tracking/region_growth.hpp"
 
 namespace cmocap {
@@ -37,6 +38,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
       run.model = learn_appearance(frame.bgr(), g.points, run.settings);
     }
   }
+  run.whole = run.current;
   const int n = static_cast<int>(points.size());
   if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
 }
@@ -51,6 +53,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   double motion = 0.0, agreement = 1.0;
   if (s.predict_motion) {
     const MotionEstimate est = predict_motion(from, to, at_from, closed, s, corners);
+    if (!est.global.empty() && !run.whole.empty()) run.whole = apply_motion(est.global, run.whole);
     if (est.tracked > 0) {
       guess = est.points;
       motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);
@@ -63,6 +66,16 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
     if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, run.model.object_ratio, s).points;
+    if (r.ok && s.reacquire_ratio > 0.0 && run.whole.size() == guess.size()) {
+      // Occluders: a region much smaller than the remembered one lost parts behind something in front. The
+      // remembered contour is replaced only by one as large (within 2 %), so that parts an occluder covers a
+      // little more each frame stay remembered (its global motion follows the object's scale).
+      const double now = std::abs(signed_area(guess)), remembered = std::abs(signed_area(run.whole));
+      if (now >= 0.98 * remembered)
+        run.whole = guess;
+      else if (now < s.reacquire_ratio * remembered)
+        guess = reacquire_parts(to.bgr(), guess, run.whole, run.model.object_ratio, s).points;
+    }
   }
 
   // 3. The snake, on the frame's shared edge map.

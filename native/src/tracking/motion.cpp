@@ -35,6 +35,12 @@ glm::dvec2 apply(const cv::Mat& h, glm::dvec2 p) {
 
 }  // namespace
 
+Points apply_motion(const cv::Mat& h, const Points& points) {
+  Points out(points.size());
+  for (size_t i = 0; i < points.size(); ++i) out[i] = apply(h, points[i]);
+  return out;
+}
+
 std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points, bool closed, const TrackSettings& s) {
   const cv::Rect roi = contour_box(points, s.feature_band + 2.0, from.grey().size());
   if (roi.width < 3 || roi.height < 3) return {};
@@ -119,6 +125,7 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
     inlier.assign(src.size(), 1);
   }
   est.inliers = static_cast<int>(std::count(inlier.begin(), inlier.end(), uchar(1)));
+  est.global = h;
 
   // Local per-part residual: corners moving differently from the global fit (a leg) carry nearby points.
   std::vector<glm::dvec2> residual(src.size());

@@ -17,10 +17,19 @@ namespace {
 constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
 
 
-// Each point's place on the closed `outline` (nearest of 4 samples per point, kept in order), then the points
-// around every stretch the points skip (a part that grew: the outline's arc between two neighbours much
-// longer than the usual spacing) spread evenly along it, taking in as few neighbours on either side as
-// give about the usual spacing there. Points elsewhere stay where they were (they are on the outline).
+// Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
+double count_outside(const cv::Mat& mask, const cv::Mat& region) {
+  int count = 0;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* m = mask.ptr<uchar>(y);
+    const uchar* r = region.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols; ++x) count += (m[x] & ~r[x]) >> 7;
+  }
+  return count;
+}
+
+}  // namespace
+
 Points spread_over_detours(const Points& points, Points outline) {
   const int n = static_cast<int>(points.size()), m = 4 * n;
   if ((signed_area(outline) > 0.0) != (signed_area(points) > 0.0)) std::reverse(outline.begin(), outline.end());
@@ -79,19 +88,6 @@ Points spread_over_detours(const Points& points, Points outline) {
   }
   return out;
 }
-
-// Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
-double count_outside(const cv::Mat& mask, const cv::Mat& region) {
-  int count = 0;
-  for (int y = 0; y < mask.rows; ++y) {
-    const uchar* m = mask.ptr<uchar>(y);
-    const uchar* r = region.ptr<uchar>(y);
-    for (int x = 0; x < mask.cols; ++x) count += (m[x] & ~r[x]) >> 7;
-  }
-  return count;
-}
-
-}  // namespace
 
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& s) {
   if (model.empty()) return {points, 0.0};

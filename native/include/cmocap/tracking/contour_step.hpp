@@ -23,6 +23,7 @@ struct ContourRun {
   AppearanceModel model;  // the inside's colours, learned where the run was (re)started
   SideColours sides;      // open contours: the colours either side, learned there too
   SnakeSystem snake;      // made once for the contour's size
+  Points whole;           // closed contours: the contour when its region was last this large, moved on by the global motion since
 };
 
 // (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.

@@ -18,7 +18,11 @@ struct MotionEstimate {
   int tracked = 0;          // corners passing the forward-backward check
   int inliers = 0;          // of those, inliers of the global motion
   double fb_median = 0.0;   // median forward-backward error of the tracked corners, px
+  cv::Mat global;           // the global motion fitted (3x3 CV_64F homography), empty when none was
 };
+
+// `points` moved by the 3x3 homography `h` (CV_64F).
+Points apply_motion(const cv::Mat& h, const Points& points);
 
 // The corners motion prediction tracks for the contour `points` in frame `from`: Shi-Tomasi corners
 // (whole pixels) inside a closed contour, near an open one, picked from the frame's shared corner map.

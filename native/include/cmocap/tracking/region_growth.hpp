@@ -30,4 +30,11 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
 // The same with the model's unclipped log-ratio table made beforehand (once per key, not per frame).
 Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable& object_ratio, const TrackSettings& settings);
 
+// The closed contour `points` put onto `outline` (closed, the outline of a region grown from theirs): each
+// point's place on it (nearest of 4 samples per point, kept in order), then the points around every stretch
+// the points skip (a grown part: the outline's arc between two neighbours much longer than the usual
+// spacing) spread evenly along it, taking in as few neighbours either side as give about the usual spacing
+// there; the other points stay where they are. `points` unchanged when they do not follow it in order.
+Points spread_over_detours(const Points& points, Points outline);
+
 }  // namespace cmocap

@@ -116,6 +116,13 @@ struct TrackSettings {
   double grow_threshold = 1.0;
   double grow_min_area = 0.01;
   bool grow_every_frame = true;
+  // Occluders (a post, a tree, a passer-by in front of the animal): the contour is remembered whenever its
+  // region is at least as large as the remembered one's (within 2 %) and moved on by each frame's global
+  // motion. When a frame's refined region keeps less than this share of the remembered area, the clearly
+  // object-coloured parts inside the remembered contour and outside the region are joined back to it (the
+  // refinement kept one side of an occluder that split the object; parts re-emerging behind it are found
+  // again). Dimensionless in (0, 1); 0 turns it off.
+  double reacquire_ratio = 0.8;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
   // Boxes larger than this are segmented (GrabCut) and grown (region growth) downscaled to this many pixels
