@@ -17,6 +17,8 @@ constexpr int kBridge = 3;         // px, the width of the bridge across the occ
 // Parts apart from the region need twice the growth's colour evidence (nats): under exposure flicker the key's
 // colours make background inside the remembered contour look like the object (DAVIS --perturb flicker).
 constexpr double kEvidence = 2.0;
+// A part found again can take most of the joined outline (growth's detours are legs: up to half of it).
+constexpr double kLongestDetour = 0.75;
 
 // The largest outer outline in the 0/255 mask (most pixels enclosed), empty when there is none.
 std::vector<cv::Point> largest_outline(const cv::Mat& mask) {
@@ -89,7 +91,7 @@ Growth reacquire_parts(const cv::Mat& bgr, const Points& points, const Points& w
   outline.reserve(outline_px.size());
   for (const auto& p : outline_px) outline.push_back(ws.to_image(p));
   if (arc_length(outline, true) <= 0.0) return out;
-  out.points = spread_over_detours(points, outline);
+  out.points = spread_over_detours(points, outline, kLongestDetour);
   out.grown = added / area;
   return out;
 }

@@ -30,7 +30,7 @@ double count_outside(const cv::Mat& mask, const cv::Mat& region) {
 
 }  // namespace
 
-Points spread_over_detours(const Points& points, Points outline) {
+Points spread_over_detours(const Points& points, Points outline, double longest_detour) {
   const int n = static_cast<int>(points.size()), m = 4 * n;
   if ((signed_area(outline) > 0.0) != (signed_area(points) > 0.0)) std::reverse(outline.begin(), outline.end());
   const Points b = resample_by_arc_length(outline, true, m);
@@ -55,14 +55,14 @@ Points spread_over_detours(const Points& points, Points outline) {
       consider(*(k - 1));
     at[static_cast<size_t>(i)] = arg;
   }
-  // Samples from point 0's, step by step around the loop: a step back (by less than half the loop) is a point
-  // that fell behind its predecessor and joins it. Steps that add up to more than one loop: the points do not
-  // follow the outline in order (it is not theirs), so they stay as they are.
+  // Samples from point 0's, step by step around the loop: a step forward longer than `longest_detour` of the
+  // loop is a step back, a point that fell behind its predecessor, and joins it. Steps that add up to more
+  // than one loop: the points do not follow the outline in order (it is not theirs), so they stay as they are.
   std::vector<int> t(static_cast<size_t>(n + 1), 0);
   int unwrapped = 0;
   for (int i = 1; i <= n; ++i) {
     const int step = ((at[static_cast<size_t>(i % n)] - at[static_cast<size_t>(i - 1)]) % m + m) % m;
-    unwrapped += step > m / 2 ? step - m : step;
+    unwrapped += step > longest_detour * m ? step - m : step;
     t[static_cast<size_t>(i)] = std::max(unwrapped, t[static_cast<size_t>(i - 1)]);
   }
   if (unwrapped != m) return points;

@@ -34,7 +34,9 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
 // point's place on it (nearest of 4 samples per point, kept in order), then the points around every stretch
 // the points skip (a grown part: the outline's arc between two neighbours much longer than the usual
 // spacing) spread evenly along it, taking in as few neighbours either side as give about the usual spacing
-// there; the other points stay where they are. `points` unchanged when they do not follow it in order.
-Points spread_over_detours(const Points& points, Points outline);
+// there; the other points stay where they are. `points` unchanged when they do not follow it in order. A
+// detour can take up to `longest_detour` of the outline (a share in (0, 1)); beyond that it reads as points
+// out of order.
+Points spread_over_detours(const Points& points, Points outline, double longest_detour = 0.5);
 
 }  // namespace cmocap

@@ -1,0 +1,102 @@
+// Parts of an object found again after an occluder split it, with known answers: a textured ellipse with a
+// dark post in front of its middle; the contour holds only the right part, the remembered one the whole.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/tracking/boundary_search.hpp"
+#include "cmocap/tracking/reacquire.hpp"
+#include "cmocap/tracking/regions.hpp"
+#include "tracking_scenes.hpp"
+
+using cmocap::Points;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const cv::Size kSize(260, 200);
+const cv::Rect kPost(100, 0, 24, 200);  // in front of the ellipse's middle, x 100..123
+
+Points ellipse(int n) {
+  Points p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n;
+    p.emplace_back(120.0 + 60.0 * std::cos(a), 90.0 + 40.0 * std::sin(a));
+  }
+  return p;
+}
+
+cv::Mat body_mask() {
+  cv::Mat m = cv::Mat::zeros(kSize, CV_8U);
+  cv::ellipse(m, cv::Point(120, 90), cv::Size(60, 40), 0.0, 0.0, 360.0, 255, cv::FILLED);
+  return m;
+}
+
+// A reddish textured body on a yellowish background; with `post`, a dark grey textured post in front.
+cv::Mat scene(bool post) {
+  cv::Mat out = tracking_scenes::texture(kSize, {170, 160, 60}, 40.0, 1);
+  tracking_scenes::texture(kSize, {40, 70, 190}, 60.0, 2).copyTo(out, body_mask());
+  if (post) tracking_scenes::texture(kSize, {60, 65, 70}, 30.0, 3)(kPost).copyTo(out(kPost));
+  return out;
+}
+
+// The outline of the visible body right of the post, as an 80-point closed contour.
+Points right_part() {
+  cv::Mat right = body_mask();
+  right(cv::Rect(0, 0, kPost.x + kPost.width, kSize.height)).setTo(0);
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(right, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  Points p;
+  for (const auto& q : outlines.at(0)) p.emplace_back(q.x, q.y);
+  return cmocap::resample_by_arc_length(p, true, 80);
+}
+
+// The key's colours, unclipped (as the tracker keeps them per key), learned on the scene without the post.
+cmocap::LogRatioTable key_colours() {
+  const cmocap::TrackSettings s;
+  return cmocap::LogRatioTable(cmocap::learn_boundary_colours(scene(false), ellipse(120), s),
+                               std::numeric_limits<float>::max());
+}
+
+cv::Mat filled(const Points& p) { return cmocap::contour_region_mask(p, true, 0.0, cv::Rect(cv::Point(0, 0), kSize)); }
+
+}  // namespace
+
+TEST(Reacquire, JoinsThePartBehindThePostBackWithoutLeaking) {
+  const cv::Mat frame = scene(true);
+  const Points points = right_part();
+  const cmocap::TrackSettings s;
+  const cmocap::Growth g = cmocap::reacquire_parts(frame, points, ellipse(120), key_colours(), s);
+  ASSERT_EQ(g.points.size(), points.size());
+  const cv::Mat region = filled(g.points);
+
+  cv::Mat left = body_mask();
+  left(cv::Rect(kPost.x, 0, kSize.width - kPost.x, kSize.height)).setTo(0);
+  // The left part (about 40 % of the right one) is in, nearly all of it.
+  EXPECT_GT(g.grown, 0.3);
+  EXPECT_GT(cv::countNonZero(region & left), 0.9 * cv::countNonZero(left));
+  // Nothing of the background: what the region holds beyond the body is the bridge across the post.
+  cv::Mat beyond = region & ~body_mask();
+  beyond(kPost).setTo(0);
+  EXPECT_LT(cv::countNonZero(beyond), 0.02 * cv::countNonZero(region));
+}
+
+TEST(Reacquire, LeavesTheContourWhenNothingObjectColouredIsRemembered) {
+  const cv::Mat frame = scene(true);
+  const Points points = right_part();
+  const cmocap::TrackSettings s;
+  // Remembered as it is now: nothing to find.
+  const cmocap::Growth same = cmocap::reacquire_parts(frame, points, points, key_colours(), s);
+  EXPECT_EQ(same.grown, 0.0);
+  EXPECT_EQ(same.points, points);
+  // The left part gone (background where it was): the remembered outline alone adds nothing.
+  cv::Mat hidden = frame.clone();
+  cv::Mat left = body_mask();
+  left(cv::Rect(kPost.x, 0, kSize.width - kPost.x, kSize.height)).setTo(0);
+  tracking_scenes::texture(kSize, {170, 160, 60}, 40.0, 1).copyTo(hidden, left);
+  const cmocap::Growth none = cmocap::reacquire_parts(hidden, points, ellipse(120), key_colours(), s);
+  EXPECT_EQ(none.grown, 0.0);
+  EXPECT_EQ(none.points, points);
+}
