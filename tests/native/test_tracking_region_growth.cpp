@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <glm/geometric.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "cmocap/images/frames.hpp"
@@ -159,4 +161,33 @@ TEST(RegionGrowth, ALargeBoxIsGrownDownscaledWithTheSameResult) {
   EXPECT_GT(g.grown, 0.05);
   EXPECT_LT(g.grown, 0.15);
   EXPECT_NEAR(lowest(g.points), (kLegBottom + 0.5) * 5.0 - 0.5, 5.0 * 2.5);
+}
+
+// Real footage (skipped without ../shared): on DAVIS horsejump-high frame 23 a fence post splits the horse's
+// mask along a narrow slit, and spreading the points over what grew matched some of them across it, leaving a
+// chord through the body (docs/benchmarks.md, session 6). Growth never leaves such a step.
+TEST(RegionGrowth, NeverLeavesAChordAcrossTheRegion) {
+  std::filesystem::path seq;
+  for (std::filesystem::path d = CMOCAP_SOURCE_DIR; d.has_relative_path() && seq.empty(); d = d.parent_path())
+    if (std::filesystem::is_directory(d / "shared" / "data" / "davis" / "horsejump-high"))
+      seq = d / "shared" / "data" / "davis" / "horsejump-high";
+  if (seq.empty()) GTEST_SKIP() << "../shared (DAVIS) is absent";
+  const cv::Mat image = cv::imread((seq / "frames" / "00023.jpg").string());
+  const cv::Mat mask = cv::imread((seq / "masks" / "00023.png").string(), cv::IMREAD_GRAYSCALE) > 0;
+  std::vector<std::vector<cv::Point>> blobs;
+  cv::findContours(mask, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const auto& largest = *std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  Points outline;
+  for (const auto& p : largest) outline.emplace_back(p.x, p.y);
+  const Points start = cmocap::resample_by_arc_length(outline, true, 200);
+  const cmocap::TrackSettings s;
+  const cmocap::Growth g = cmocap::grow_region(image, start, cmocap::learn_boundary_colours(image, start, s), s);
+  const auto longest = [](const Points& p) {
+    double d = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) d = std::max(d, glm::distance(p[i], p[(i + 1) % p.size()]));
+    return d;
+  };
+  EXPECT_LE(longest(g.points), 3.0 * longest(start));
 }

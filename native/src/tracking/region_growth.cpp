@@ -15,6 +15,16 @@ namespace cmocap {
 namespace {
 
 constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
+// Spreading points along a grown part never makes a step between neighbours longer than this many times the
+// longest before (a part is spread over as many points as give about the usual spacing).
+constexpr double kMaxStepGrowth = 3.0;
+
+// The longest distance between neighbours of the closed contour `points`, px.
+double longest_step(const Points& points) {
+  double longest = 0.0;
+  for (size_t i = 0; i < points.size(); ++i) longest = std::max(longest, glm::distance(points[i], points[(i + 1) % points.size()]));
+  return longest;
+}
 
 
 // Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
@@ -151,7 +161,11 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   outline.reserve(largest->size());
   for (const auto& p : *largest) outline.push_back(ws.to_image(p));
   if (arc_length(outline, true) <= 0.0) return out;
-  out.points = spread_over_detours(points, outline);
+  const Points spread = spread_over_detours(points, outline);
+  // A step much longer than any of the contour's own is a chord across the region (the points matched to the
+  // wrong side of a narrow gap, e.g. along a post in front of the object): then nothing grows.
+  if (longest_step(spread) > kMaxStepGrowth * longest_step(points)) return out;
+  out.points = spread;
   out.grown = added;
   return out;
 }
