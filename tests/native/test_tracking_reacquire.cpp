@@ -6,9 +6,11 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "cmocap/images/frames.hpp"
 #include "cmocap/tracking/boundary_search.hpp"
 #include "cmocap/tracking/reacquire.hpp"
 #include "cmocap/tracking/regions.hpp"
+#include "cmocap/tracking/tracker.hpp"
 #include "tracking_scenes.hpp"
 
 using cmocap::Points;
@@ -99,4 +101,40 @@ TEST(Reacquire, LeavesTheContourWhenNothingObjectColouredIsRemembered) {
   const cmocap::Growth none = cmocap::reacquire_parts(hidden, points, ellipse(120), key_colours(), s);
   EXPECT_EQ(none.grown, 0.0);
   EXPECT_EQ(none.points, points);
+}
+
+namespace {
+
+// The clip: the body still, the post sweeping from left of it to right of it, 8 px a frame, then gone.
+std::vector<cv::Mat> post_sweep() {
+  const cv::Mat clean = scene(false), post = tracking_scenes::texture(kSize, {60, 65, 70}, 30.0, 3);
+  std::vector<cv::Mat> frames;
+  for (int left = 20; left <= 204; left += 8) {
+    cv::Mat f = clean.clone();
+    const cv::Rect r = cv::Rect(left, 0, kPost.width, kSize.height) & cv::Rect(cv::Point(0, 0), kSize);
+    post(r).copyTo(f(r));
+    frames.push_back(f);
+  }
+  frames.push_back(clean);
+  return frames;
+}
+
+double overlap_with_body(const Points& p) {
+  const cv::Mat region = filled(p), body = body_mask();
+  return static_cast<double>(cv::countNonZero(region & body)) / cv::countNonZero(region | body);
+}
+
+}  // namespace
+
+TEST(Reacquire, TrackingKeepsTheWholeBodyThroughAPostSweepingAcrossIt) {
+  cmocap::InMemoryFrames frames(post_sweep());
+  const int last = frames.frame_count() - 1;
+  cmocap::TrackSettings s;
+  const auto kept = cmocap::track_range(frames, 0, last, ellipse(80), {}, true, s);
+  ASSERT_EQ(static_cast<int>(kept.size()), last + 1);
+  EXPECT_GT(overlap_with_body(kept.back().points), 0.9);
+  // Without it the side the post passes first is lost for good.
+  s.reacquire_ratio = 0.0;
+  const auto lost = cmocap::track_range(frames, 0, last, ellipse(80), {}, true, s);
+  EXPECT_LT(overlap_with_body(lost.back().points), 0.75);
 }
