@@ -15,13 +15,32 @@ namespace cmocap {
 namespace {
 
 constexpr double kOpening = 2.0;  // px: look-alike specks and hairlines are not parts
+// Spreading points along a grown part never makes a step between neighbours longer than this many times the
+// longest before (a part is spread over as many points as give about the usual spacing).
+constexpr double kMaxStepGrowth = 3.0;
+
+// The longest distance between neighbours of the closed contour `points`, px.
+double longest_step(const Points& points) {
+  double longest = 0.0;
+  for (size_t i = 0; i < points.size(); ++i) longest = std::max(longest, glm::distance(points[i], points[(i + 1) % points.size()]));
+  return longest;
+}
 
 
-// Each point's place on the closed `outline` (nearest of 4 samples per point, kept in order), then the points
-// around every stretch the points skip (a part that grew: the outline's arc between two neighbours much
-// longer than the usual spacing) spread evenly along it, taking in as few neighbours on either side as
-// give about the usual spacing there. Points elsewhere stay where they were (they are on the outline).
-Points spread_over_detours(const Points& points, Points outline) {
+// Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
+double count_outside(const cv::Mat& mask, const cv::Mat& region) {
+  int count = 0;
+  for (int y = 0; y < mask.rows; ++y) {
+    const uchar* m = mask.ptr<uchar>(y);
+    const uchar* r = region.ptr<uchar>(y);
+    for (int x = 0; x < mask.cols; ++x) count += (m[x] & ~r[x]) >> 7;
+  }
+  return count;
+}
+
+}  // namespace
+
+Points spread_over_detours(const Points& points, Points outline, double longest_detour) {
   const int n = static_cast<int>(points.size()), m = 4 * n;
   if ((signed_area(outline) > 0.0) != (signed_area(points) > 0.0)) std::reverse(outline.begin(), outline.end());
   const Points b = resample_by_arc_length(outline, true, m);
@@ -46,14 +65,14 @@ Points spread_over_detours(const Points& points, Points outline) {
       consider(*(k - 1));
     at[static_cast<size_t>(i)] = arg;
   }
-  // Samples from point 0's, step by step around the loop: a step back (by less than half the loop) is a point
-  // that fell behind its predecessor and joins it. Steps that add up to more than one loop: the points do not
-  // follow the outline in order (it is not theirs), so they stay as they are.
+  // Samples from point 0's, step by step around the loop: a step forward longer than `longest_detour` of the
+  // loop is a step back, a point that fell behind its predecessor, and joins it. Steps that add up to more
+  // than one loop: the points do not follow the outline in order (it is not theirs), so they stay as they are.
   std::vector<int> t(static_cast<size_t>(n + 1), 0);
   int unwrapped = 0;
   for (int i = 1; i <= n; ++i) {
     const int step = ((at[static_cast<size_t>(i % n)] - at[static_cast<size_t>(i - 1)]) % m + m) % m;
-    unwrapped += step > m / 2 ? step - m : step;
+    unwrapped += step > longest_detour * m ? step - m : step;
     t[static_cast<size_t>(i)] = std::max(unwrapped, t[static_cast<size_t>(i - 1)]);
   }
   if (unwrapped != m) return points;
@@ -79,19 +98,6 @@ Points spread_over_detours(const Points& points, Points outline) {
   }
   return out;
 }
-
-// Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
-double count_outside(const cv::Mat& mask, const cv::Mat& region) {
-  int count = 0;
-  for (int y = 0; y < mask.rows; ++y) {
-    const uchar* m = mask.ptr<uchar>(y);
-    const uchar* r = region.ptr<uchar>(y);
-    for (int x = 0; x < mask.cols; ++x) count += (m[x] & ~r[x]) >> 7;
-  }
-  return count;
-}
-
-}  // namespace
 
 Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& model, const TrackSettings& s) {
   if (model.empty()) return {points, 0.0};
@@ -155,7 +161,11 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   outline.reserve(largest->size());
   for (const auto& p : *largest) outline.push_back(ws.to_image(p));
   if (arc_length(outline, true) <= 0.0) return out;
-  out.points = spread_over_detours(points, outline);
+  const Points spread = spread_over_detours(points, outline);
+  // A step much longer than any of the contour's own is a chord across the region (the points matched to the
+  // wrong side of a narrow gap, e.g. along a post in front of the object): then nothing grows.
+  if (longest_step(spread) > kMaxStepGrowth * longest_step(points)) return out;
+  out.points = spread;
   out.grown = added;
   return out;
 }
