@@ -26,7 +26,6 @@ double longest_step(const Points& points) {
   return longest;
 }
 
-
 // Pixels set in `mask` and not in `region` (both 0/255 CV_8U of one size), without temporaries.
 double count_outside(const cv::Mat& mask, const cv::Mat& region) {
   int count = 0;

@@ -13,9 +13,9 @@
 
 namespace cmocap {
 
-// `points` (closed) in the 8-bit BGR frame `bgr`; `whole` (closed) where the object's region was when it last
-// looked whole. Pixels inside `whole` and outside `points` whose colour is clearly the object's
-// (`object_ratio` below -settings.grow_threshold, after the growth's 2 px opening) form parts; each part of at
+// `points` (closed) in the 8-bit BGR frame `bgr`; `whole` (closed) the contour when its region was last as large,
+// moved on with the object. Pixels inside `whole` and outside `points` whose colour is very clearly the object's
+// (`object_ratio` below -2 x settings.grow_threshold, after the growth's 2 px opening) form parts; each part of at
 // least 5 x settings.grow_min_area of the region's area is joined to the region by a 3 px bridge between their
 // nearest outline pixels (across the occluder), and the points spread over the joined outline as in
 // grow_region. `grown` is the area added as a fraction of the region's; the points come back unchanged when
