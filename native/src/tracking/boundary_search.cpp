@@ -115,15 +115,11 @@ Points untangle_contour(const Points& points, double spacing_weight, double even
   cv::Mat region = contour_region_mask(points, true, 0.0, box);
   // Hairline spurs (a point pulled out and back) are not part of the region.
   cv::morphologyEx(region, region, cv::MORPH_OPEN, disc_element(1.0));
-  std::vector<std::vector<cv::Point>> blobs;
-  cv::findContours(region, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  if (largest == blobs.end() || largest->size() < 3) return points;
+  const std::vector<cv::Point> largest = largest_outline(region);
+  if (largest.size() < 3) return points;
   Points boundary;
-  boundary.reserve(largest->size());
-  for (const auto& p : *largest) boundary.emplace_back(p.x + box.x, p.y + box.y);
+  boundary.reserve(largest.size());
+  for (const auto& p : largest) boundary.emplace_back(p.x + box.x, p.y + box.y);
   if (arc_length(boundary, true) <= 0.0) return points;
   // The points are on or near this boundary already (it is made of their own edges): a narrow window will do.
   return assign_in_order(points, boundary, spacing_weight, even_spacing, kUntangleWindow);

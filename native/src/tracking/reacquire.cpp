@@ -20,16 +20,6 @@ constexpr double kEvidence = 2.0;
 // A part found again can take most of the joined outline (growth's detours are legs: up to half of it).
 constexpr double kLongestDetour = 0.75;
 
-// The largest outer outline in the 0/255 mask (most pixels enclosed), empty when there is none.
-std::vector<cv::Point> largest_outline(const cv::Mat& mask) {
-  std::vector<std::vector<cv::Point>> outlines;
-  cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  const auto largest = std::max_element(outlines.begin(), outlines.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  return largest == outlines.end() ? std::vector<cv::Point>{} : *largest;
-}
-
 // The closest pair of pixels of the two outlines (every second pixel of each: a bridge end within a px).
 std::pair<cv::Point, cv::Point> closest_pair(const std::vector<cv::Point>& a, const std::vector<cv::Point>& b) {
   double best = std::numeric_limits<double>::infinity();
@@ -72,7 +62,7 @@ Growth reacquire_parts(const cv::Mat& bgr, const Points& points, const Points& w
   cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * ws.scale)));
   std::vector<std::vector<cv::Point>> parts;
   cv::findContours(candidate, parts, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  const std::vector<cv::Point> rim = largest_outline(inside.clone());
+  const std::vector<cv::Point> rim = largest_outline(inside);
   if (rim.empty()) return out;
   cv::Mat joined = inside.clone();
   double added = 0.0;

@@ -144,21 +144,17 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
   candidate |= inside;
   // The blob that holds the region, taken as the largest (look-alikes elsewhere in the reach are apart from
   // it and smaller; when the largest is not the region's, nothing grows): one outline pass, no labelling.
-  std::vector<std::vector<cv::Point>> blobs;
-  cv::findContours(candidate, blobs, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  const auto largest = std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) {
-    return cv::contourArea(a) < cv::contourArea(b);
-  });
-  if (largest == blobs.end() || largest->size() < 3) return out;
+  const std::vector<cv::Point> largest = largest_outline(candidate);
+  if (largest.size() < 3) return out;
   cv::Mat filled = cv::Mat::zeros(inside.size(), CV_8U);
-  cv::drawContours(filled, blobs, static_cast<int>(largest - blobs.begin()), 255, cv::FILLED);
+  cv::drawContours(filled, std::vector<std::vector<cv::Point>>{largest}, 0, 255, cv::FILLED);
   const double added = count_outside(filled, inside) / area;
   if (cv::countNonZero(filled) - added * area < 0.5 * area) return out;
   if (added < s.grow_min_area) return out;
 
   Points outline;
-  outline.reserve(largest->size());
-  for (const auto& p : *largest) outline.push_back(ws.to_image(p));
+  outline.reserve(largest.size());
+  for (const auto& p : largest) outline.push_back(ws.to_image(p));
   if (arc_length(outline, true) <= 0.0) return out;
   const Points spread = spread_over_detours(points, outline);
   // A step much longer than any of the contour's own is a chord across the region (the points matched to the

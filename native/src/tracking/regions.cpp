@@ -54,6 +54,15 @@ Workspace make_workspace(const cv::Mat& bgr, cv::Rect box, double max_pixels, in
   return ws;
 }
 
+std::vector<cv::Point> largest_outline(const cv::Mat& mask) {
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(mask, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  const auto largest = std::max_element(outlines.begin(), outlines.end(), [](const auto& a, const auto& b) {
+    return cv::contourArea(a) < cv::contourArea(b);
+  });
+  return largest == outlines.end() ? std::vector<cv::Point>{} : *largest;
+}
+
 cv::Mat disc_element(double radius) {
   const int r = std::max(1, static_cast<int>(std::lround(radius)));
   return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));

@@ -32,6 +32,10 @@ struct Workspace {
 // `interpolation`: cv::INTER_AREA (averaged colours) or cv::INTER_NEAREST (real colours, for colour models).
 Workspace make_workspace(const cv::Mat& bgr, cv::Rect box, double max_pixels, int interpolation);
 
+// The outer outline of the largest blob (by enclosed area) of the 0/255 CV_8U `mask`, in its pixels; empty
+// when the mask is empty.
+std::vector<cv::Point> largest_outline(const cv::Mat& mask);
+
 // Elliptic structuring element of radius `radius` px (rounded, at least 1) for erosion and dilation.
 cv::Mat disc_element(double radius);
 
