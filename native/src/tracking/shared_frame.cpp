@@ -92,12 +92,16 @@ void CornerFlows::insert(cv::Point2f corner, const CornerFlow& flow) {
   flows_.emplace(key(corner), flow);
 }
 
-SharedFrame& SharedFrames::get(int index, int keep) {
+SharedFrame& SharedFrames::get(int index, int keep, int keep_too) {
   for (SharedFrame& s : slots_)
     if (s.index() == index) return s;
-  SharedFrame& slot = slots_[0].index() == keep && keep >= 0 ? slots_[1] : slots_[0];
-  slot.load(frames_, index, scale_);
-  return slot;
+  // Three slots, at most two kept: one is always free to load into (an empty one first).
+  SharedFrame* free = nullptr;
+  for (SharedFrame& s : slots_)
+    if ((s.index() != keep && s.index() != keep_too) || s.index() < 0)
+      if (!free || s.index() < 0) free = &s;
+  free->load(frames_, index, scale_);
+  return *free;
 }
 
 }  // namespace cmocap

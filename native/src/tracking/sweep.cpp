@@ -43,6 +43,8 @@ Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
     scale_.push_back(working_scale(clip_size_, leg.settings.working_size));
     shared_.try_emplace(scale_.back(), frames, scale_.back());
   }
+  corners_.resize(legs_.size());
+  corners_frame_.assign(legs_.size(), -1);
   for (size_t i = 0; i < legs_.size(); ++i)
     if (legs_[i].first == frame_)
       restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(legs_[i].anchors.at(frame_)));
@@ -75,19 +77,50 @@ void Sweep::restart(size_t i, const Points& points) {
     throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
                           std::to_string(runs_[i].current.size()));
   restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(points));
+  corners_frame_[i] = -1;
+}
+
+void Sweep::pick_next_corners(size_t i, SharedFrame& frame) {
+  corners_frame_[i] = -1;
+  const int next = frame.index() + dir_;
+  if (!legs_[i].settings.predict_motion || !covers(legs_[i], next) || legs_[i].anchors.count(next)) return;
+  corners_[i] = motion_corners(frame, runs_[i].current, runs_[i].closed, runs_[i].settings);
+  corners_frame_[i] = frame.index();
+}
+
+void Sweep::load_ahead(int to, int keep) {
+  const int next = to + dir_;
+  for (auto& entry : shared_) {
+    SharedFrames& shared = entry.second;
+    std::vector<size_t> going_on;
+    for (size_t i = 0; i < legs_.size(); ++i)
+      if (&frames_of(i) == &shared && covers(legs_[i], next)) going_on.push_back(i);
+    if (going_on.empty()) continue;
+    try {
+      SharedFrame& frame = shared.get(next, keep, to);
+      for (size_t i : going_on)  // the pyramids the next step's LK tracks into
+        if (legs_[i].settings.predict_motion && !legs_[i].anchors.count(next))
+          frame.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+    } catch (const std::exception&) {
+      // Loaded ahead only to save time: a frame that fails to load fails when the next step asks for it.
+    }
+  }
 }
 
 
-void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
-                           std::vector<std::vector<cv::Point2f>>& corners) {
-  // Once for all these contours: the pyramids, while (in parallel) every contour's corners are picked in
-  // frame a (largest contours first), then their LK in one batch per LK setting (each corner once, OpenCV
-  // parallel over corners). The pyramids are one task (a's is usually left from the step before).
-  std::vector<size_t> predicting;
+void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped) {
+  // Once for all these contours: the pyramids, while (in parallel) the corners not picked at the end of the
+  // step before are picked in frame a (largest contours first), then their LK in one batch per LK setting
+  // (each corner once, OpenCV parallel over corners). The pyramids are one task (usually both are built
+  // already: a's in the step before, b's while it ran).
+  std::vector<size_t> predicting, picking;
   for (size_t i : stepped)
-    if (legs_[i].settings.predict_motion) predicting.push_back(i);
-  largest_first(predicting);
-  parallel(predicting.size() + 1, [&](size_t k) {
+    if (legs_[i].settings.predict_motion) {
+      predicting.push_back(i);
+      if (corners_frame_[i] != a.index()) picking.push_back(i);
+    }
+  largest_first(picking);
+  parallel(picking.size() + 1, [&](size_t k) {
     if (k == 0) {
       for (size_t i : predicting) {
         a.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
@@ -95,14 +128,15 @@ void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<siz
       }
       return;
     }
-    const size_t i = predicting[k - 1];
-    corners[i] = motion_corners(a, runs_[i].current, runs_[i].closed, runs_[i].settings);
+    const size_t i = picking[k - 1];
+    corners_[i] = motion_corners(a, runs_[i].current, runs_[i].closed, runs_[i].settings);
+    corners_frame_[i] = a.index();
   });
   std::map<LkParameters, std::pair<size_t, std::vector<cv::Point2f>>> batches;  // a leg with the settings, corners
   for (size_t i : predicting) {
     const TrackSettings& s = legs_[i].settings;
     auto& batch = batches.try_emplace({s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon}, i, std::vector<cv::Point2f>{}).first->second;
-    batch.second.insert(batch.second.end(), corners[i].begin(), corners[i].end());
+    batch.second.insert(batch.second.end(), corners_[i].begin(), corners_[i].end());
   }
   for (auto& [lk, batch] : batches) {
     std::vector<cv::Point2f>& all = batch.second;
@@ -126,29 +160,31 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       if (!legs_[i].anchors.count(to)) group.push_back(i);
     }
 
-  // Each scale's two frames and its frame-level work, then the contours' own steps, in parallel.
+  // Each scale's two frames and its frame-level work, then the contours' own steps, in parallel, beside
+  // loading the next frame (the first task, so that it starts at once).
   std::map<WorkingScale, std::pair<SharedFrame*, SharedFrame*>> frames;
-  std::vector<std::vector<cv::Point2f>> corners(legs_.size());
   for (const auto& [scale, legs] : stepped) {
     SharedFrames& shared = shared_.at(scale);
-    SharedFrame& a = shared.get(from);
+    SharedFrame& a = shared.get(from, to);
     SharedFrame& b = shared.get(to, from);
     frames[scale] = {&a, &b};
-    prepare_motion(a, b, legs, corners);
+    prepare_motion(a, b, legs);
   }
   // Largest contours first: with several threads the last one to finish is then a small one.
   largest_first(active);
-  parallel(active.size(), [&](size_t k) {
-    const size_t i = active[k];
+  parallel(active.size() + 1, [&](size_t k) {
+    if (k == 0) return load_ahead(to, from);
+    const size_t i = active[k - 1];
     const auto [a, b] = frames.at(scale_[i]);
     const auto anchor = legs_[i].anchors.find(to);
     if (anchor != legs_[i].anchors.end()) {
       restart_run(runs_[i], *b, scale_[i].to_working(anchor->second));
       out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, clip_size_)};
     } else {
-      out[i] = in_clip(scale_[i], step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners[i] : nullptr),
+      out[i] = in_clip(scale_[i], step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners_[i] : nullptr),
                        clip_size_);
     }
+    pick_next_corners(i, *b);
   });
   frame_ = to;
   return out;

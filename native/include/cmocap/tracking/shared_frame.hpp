@@ -1,8 +1,9 @@
 #pragma once
 // The work every contour tracked in a frame shares, done once per frame however many contours there are: the
 // colour and grey frame, the Lucas-Kanade pyramids, and the edge and corner maps (computed lazily in tiles,
-// only near the contours). A sweep through a clip reuses two of these, rebuilding the pyramids in place:
-// fresh multi-megabyte buffers every frame cost more in page faults than building them does.
+// only near the contours). A sweep through a clip reuses three of these (a step's two frames and the next,
+// loaded ahead), rebuilding the pyramids in place: fresh multi-megabyte buffers every frame cost more in page
+// faults than building them does.
 
 #include <cstdint>
 #include <map>
@@ -83,20 +84,21 @@ class SharedFrame {
   std::map<std::pair<int, LkParameters>, std::unique_ptr<CornerFlows>> flows_;
 };
 
-// The two frames of a step, reused along a sweep: asking for a frame loads it into the slot not holding
-// the other frame of the step.
+// The two frames of a step and the next one (loaded ahead while the step runs), reused along a sweep:
+// asking for a frame loads it into a slot holding neither of the frames to keep.
 class SharedFrames {
  public:
   SharedFrames(FrameProvider& frames, const WorkingScale& scale) : frames_(frames), scale_(scale) {}
   explicit SharedFrames(FrameProvider& frames) : SharedFrames(frames, WorkingScale{frames.frame_size()}) {}
-  // The shared data of frame `index`, loaded if needed without evicting frame `keep`.
-  SharedFrame& get(int index, int keep = -1);
+  // The shared data of frame `index`, loaded if needed without evicting frames `keep` and `keep_too`.
+  // Not thread-safe (the frames it returns are).
+  SharedFrame& get(int index, int keep = -1, int keep_too = -1);
   const WorkingScale& scale() const { return scale_; }
 
  private:
   FrameProvider& frames_;
   WorkingScale scale_;
-  SharedFrame slots_[2];
+  SharedFrame slots_[3];
 };
 
 }  // namespace cmocap

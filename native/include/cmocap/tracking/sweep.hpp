@@ -2,6 +2,9 @@
 // A sweep through a clip in one direction that tracks several contours ("legs") together, one frame at a
 // time: each frame's shared work (grey frame, pyramids, edge and corner maps) is done once for all of them,
 // then the contours' steps run in parallel (cv::parallel_for_, as many threads as cv::getNumThreads()).
+// While the contours step, the next frame is loaded (and its pyramids built) as one more task, and each
+// contour picks its corners for the next step where it arrived: with two threads the frame-level work then
+// runs beside the contours' steps instead of before them.
 // Each contour's result is exactly what it would be tracked alone. Contours are tracked on frames at their
 // working scale (settings.working_size): the frame work is shared by the contours of one scale, and their
 // points are converted to and from the clip's pixels here.
@@ -44,9 +47,13 @@ class Sweep {
   // Orders legs by the box of their current points (working px: a step's cost, roughly), largest first.
   void largest_first(std::vector<size_t>& legs) const;
   SharedFrames& frames_of(size_t i) { return shared_.at(scale_[i]); }
-  // The frame-level work of one scale's stepping legs from frame a to b: pyramids, corners, LK batches.
-  void prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped,
-                      std::vector<std::vector<cv::Point2f>>& corners);
+  // The frame-level work of one scale's stepping legs from frame a to b: pyramids, corners (those not
+  // picked in a at the end of the step before), LK batches.
+  void prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped);
+  // Leg i's corners for its next step, picked in `frame` (where its contour now is), if it goes on.
+  void pick_next_corners(size_t i, SharedFrame& frame);
+  // Loads the frame after `to` (and its pyramids) into each scale's spare slot, if a leg goes on to it.
+  void load_ahead(int to, int keep);
 
   int dir_, frame_, end_;
   cv::Size clip_size_;
@@ -54,6 +61,9 @@ class Sweep {
   std::vector<ContourRun> runs_;
   std::vector<WorkingScale> scale_;  // per leg
   std::map<WorkingScale, SharedFrames> shared_;
+  // Per leg: its motion corners and the frame they were picked in (-1: none; restarts forget them).
+  std::vector<std::vector<cv::Point2f>> corners_;
+  std::vector<int> corners_frame_;
 };
 
 }  // namespace cmocap
