@@ -239,3 +239,23 @@ TEST(TrackingShared, AFrameThatFailsToLoadLeavesNoStaleFrameBehind) {
   ASSERT_FALSE(again.bgr().empty());
   EXPECT_EQ(cv::norm(again.bgr(), images[0], cv::NORM_INF), 0.0);
 }
+
+TEST(TrackingShared, TheNextFrameLoadedAheadFailsOnlyWhenTrackingReachesIt) {
+  // While a step runs, the sweep loads the frame after it: frame 4 cannot be read, so tracking to frame 3
+  // must give what it gives on a clip that ends there, and only tracking into frame 4 raises.
+  const std::vector<cv::Mat> images = two_objects(6);
+  BrokenFrames broken(images, 4);
+  cmocap::InMemoryFrames first_four({images.begin(), images.begin() + 4});
+  const int threads = cv::getNumThreads();
+  for (int n : {1, 2}) {
+    cv::setNumThreads(n);
+    SCOPED_TRACE("threads " + std::to_string(n));
+    expect_same(cmocap::track_range(broken, 0, 3, square(0, 20), {}, true, {}),
+                cmocap::track_range(first_four, 0, 3, square(0, 20), {}, true, {}));
+    cmocap::FrameTracker tracker(broken, 0, 5, {{square(0, 20), true, {}}});
+    for (int f = 0; f < 3; ++f) tracker.advance();
+    EXPECT_THROW(tracker.advance(), cmocap::IoError);
+    EXPECT_EQ(tracker.frame(), 3);  // the failed step moved nothing
+  }
+  cv::setNumThreads(threads);
+}
