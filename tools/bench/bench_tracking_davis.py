@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom] [--occluder-width SHARE]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink] [--occluder-width SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
@@ -23,7 +23,8 @@ flicker), `darken` / `brighten` by a gain going steadily from 1 at the first fra
 bar --occluder-width of the image width wide (default 0.05) crossing from left to right over the middle half
 of the clip, removed from the masks where it hides the object (a tree or pole between camera and animal);
 `zoom` magnifies the middle 70 % of every frame back to the frame's size (the subject 1.43x larger in pixels,
-partly out of frame at times).
+partly out of frame at times); `shrink` scales every frame to 60 % about its centre and fills the rest by
+repeating the frame's border pixels (the subject 0.6x smaller in pixels).
 Frames are rewritten as JPEG (quality 95).
 
 --keys-from-masks (a diagnostic, not the protocol): each assisted segment starts from the key frame's mask
@@ -132,6 +133,17 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
             box = (slice(int(0.15 * h), int(0.85 * h)), slice(int(0.15 * w), int(0.85 * w)))
             image = cv2.resize(image[box], (w, h), interpolation=cv2.INTER_CUBIC)
             mask = cv2.resize(mask[box], (w, h), interpolation=cv2.INTER_NEAREST)
+        elif kind == "shrink":
+            # The frame scaled to 60 % about its centre, the rest filled by repeating its border pixels: the
+            # subject 0.6x smaller in pixels, its motion too (the horse never touches the border).
+            h, w = mask.shape
+            sw, sh = int(round(0.6 * w)), int(round(0.6 * h))
+            x0, y0 = (w - sw) // 2, (h - sh) // 2
+            pads = (y0, h - sh - y0, x0, w - sw - x0)
+            image = cv2.copyMakeBorder(cv2.resize(image, (sw, sh), interpolation=cv2.INTER_AREA), *pads,
+                                       cv2.BORDER_REPLICATE)
+            mask = cv2.copyMakeBorder(cv2.resize(mask, (sw, sh), interpolation=cv2.INTER_NEAREST), *pads,
+                                      cv2.BORDER_CONSTANT, value=0)
         cv2.imwrite(str(out / "frames" / f.name), image, [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / m.name), mask)
     return str(out)
@@ -183,7 +195,7 @@ def main():
     ap.add_argument("--no-baselines", action="store_true")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom"],
+    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink"],
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
