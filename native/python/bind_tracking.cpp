@@ -180,6 +180,10 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Occluders: when a frame's region keeps less than this share of the area of the contour as it "
                      "was when last as large (moved on by the global motion), the clearly object-coloured parts "
                      "inside that contour are joined back; 0 turns it off. Default 0.8.")
+      .def_readwrite("follow_brightness", &TrackSettings::follow_brightness,
+                     "Closed contours with segment: follow each frame's brightness gain against the start or key "
+                     "frame (median ratio of consecutive frames' grey values, shrunk to 160 px) and undo it before "
+                     "colours are compared with the key's. Default True.")
       .def_readwrite("segment", &TrackSettings::segment,
                      "Closed contours: refine onto the object by GrabCut in a band. Default True.")
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")

@@ -133,7 +133,7 @@ namespace {
 
 // One search of +-range_px along the normals of `predicted` with the colour model `model`.
 BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
-                           const TrackSettings& s, double range_px) {
+                           const TrackSettings& s, double range_px, double gain) {
   BoundarySearch out;
   out.points = predicted;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
@@ -212,7 +212,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
       const double region = region_term(cum, k, k);
       double edge = 0.0;
       if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
-        edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * s.search_edge_contrast));
+        edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * gain * s.search_edge_contrast));
       const double t = k - range;
       rest.at<double>(i, k) = -s.search_edge_weight * edge + s.search_prior_weight * t * t;
       unary.at<double>(i, k) = region + rest.at<double>(i, k);
@@ -251,20 +251,21 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
 }  // namespace
 
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
-                               const TrackSettings& s) {
+                               const TrackSettings& s, double gain) {
   if (key_model.empty()) return {predicted, 0.0, false};
   // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
   // by a few px only, which changes a 6-25 px band's colours little.
   const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
   const ColourModel model =
-      blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band), s.background_update);
-  const LogRatioTable colours(model, kLogRatioClip);
-  const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range);
+      blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band, gain), s.background_update);
+  LogRatioTable colours(model, kLogRatioClip);
+  colours.set_gain(gain);
+  const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range, gain);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
   BoundarySearch out = first;
   for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, colours, s, s.search_refine_range);
+    out = search_once(bgr, out.points, colours, s, s.search_refine_range, gain);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "cmocap/tracking/brightness.hpp"
 #include "cmocap/tracking/regions.hpp"
 
 namespace cmocap {
@@ -39,7 +40,7 @@ struct LearningView {
   bool empty() const { return image.empty(); }
 };
 
-LearningView learning_view(const cv::Mat& bgr, const Points& points, double band_far) {
+LearningView learning_view(const cv::Mat& bgr, const Points& points, double band_far, double gain = 1.0) {
   LearningView view;
   const cv::Rect box = contour_box(points, band_far + 2.0, bgr.size());
   if (box.width < 4 || box.height < 4) return view;
@@ -51,6 +52,7 @@ LearningView learning_view(const cv::Mat& bgr, const Points& points, double band
     cv::resize(bgr(box), view.image, cv::Size(box.width / view.step, box.height / view.step), 0, 0, cv::INTER_NEAREST);
   else
     view.image = bgr(box);
+  view.image = undo_gain(view.image, gain);  // the view's pixels only
   view.inside = contour_region_mask(local, true, 0.0, cv::Rect(0, 0, view.image.cols, view.image.rows));
   view.polyline = integer_polyline(local, {0, 0});
   return view;
@@ -84,8 +86,9 @@ ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double 
   return model;
 }
 
-cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far) {
-  const LearningView view = learning_view(bgr, points, band_far);
+cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
+                           double gain) {
+  const LearningView view = learning_view(bgr, points, band_far, gain);
   return view.empty() ? cv::Mat() : normalised_histogram(view.image, band_outside(view, band_near, band_far));
 }
 
@@ -115,9 +118,17 @@ std::vector<float> ratio_table(const ColourModel& model) {
 }  // namespace
 
 LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
+  set_gain(1.0);
   if (model.empty()) return;
   table_ = ratio_table(model);
   for (auto& v : table_) v = std::clamp(v, -clip, clip);
+}
+
+void LogRatioTable::set_gain(double gain) {
+  const std::vector<uchar> undone = gain_table(gain);
+  const int stride[3] = {kBins * kBins, kBins, 1};  // B, G, R
+  for (int c = 0; c < 3; ++c)
+    for (size_t v = 0; v < 256; ++v) offset_[c][v] = static_cast<uint16_t>((undone[v] >> kShift) * stride[c]);
 }
 
 std::vector<uchar> LogRatioTable::below(float threshold) const {

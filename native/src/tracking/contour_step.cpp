@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cmocap/contours/propagate.hpp"
+#include "cmocap/tracking/brightness.hpp"
 #include "cmocap/tracking/motion.hpp"
 #include "cmocap/tracking/reacquire.hpp"
 #include "cmocap/tracking/region_growth.hpp"
@@ -11,6 +12,11 @@
 namespace cmocap {
 
 namespace {
+
+// Gains within this share of 1 are left as they are: within the frame-to-frame estimates' drift over a clip
+// with steady light (their median ratios are quantised to about 0.5 %), and within what the colour cells
+// (16 grey levels) absorb.
+constexpr double kGainTolerance = 0.03;
 
 // Mean edge strength under the points, [0, 1] (points outside the frame count as no edge).
 double edge_support(const TiledMap& edges, const Points& points) {
@@ -28,6 +34,7 @@ double edge_support(const TiledMap& edges, const Points& points) {
 void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.current = points;
   run.before.clear();
+  run.gain = 1.0;
   run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
   run.sides = run.closed ? SideColours{} : side_colours(frame.bgr(), points, false);
   if (run.closed && run.settings.segment && !run.settings.graph_cut) {
@@ -62,10 +69,16 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
 
   // 2. Appearance refinement onto the object boundary (closed contours).
   if (closed && s.segment) {
-    const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s);
+    // The brightness since the key, followed from frame to frame (kept within a factor of 4).
+    if (s.follow_brightness) run.gain = std::clamp(run.gain * to.gain_from(from), 0.25, 4.0);
+    const double gain = std::abs(run.gain - 1.0) > kGainTolerance ? run.gain : 1.0;
+    const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
-    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, run.model.object_ratio, s).points;
+    LogRatioTable adjusted;
+    if (gain != 1.0) adjusted = run.model.object_ratio, adjusted.set_gain(gain);
+    const LogRatioTable& object_ratio = gain != 1.0 ? adjusted : run.model.object_ratio;
+    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, object_ratio, s).points;
     if (r.ok && s.reacquire_ratio > 0.0 && run.whole.size() == guess.size()) {
       // Occluders: a region much smaller than the remembered one lost parts behind something in front. The
       // remembered contour is replaced only by one as large (within 2 %), so that parts an occluder covers a
@@ -74,7 +87,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       if (now >= 0.98 * remembered)
         run.whole = guess;
       else if (now < s.reacquire_ratio * remembered)
-        guess = reacquire_parts(to.bgr(), guess, run.whole, run.model.object_ratio, s).points;
+        guess = reacquire_parts(to.bgr(), guess, run.whole, object_ratio, s).points;
     }
   }
 

@@ -57,7 +57,7 @@ Growth reacquire_parts(const cv::Mat& bgr, const Points& points, const Points& w
     const uchar* w = remembered.ptr<uchar>(y);
     const uchar* c = ws.image.ptr<uchar>(y);
     uchar* o = candidate.ptr<uchar>(y);
-    for (int x = 0; x < inside.cols; ++x) o[x] = !in[x] && w[x] ? object_like[LogRatioTable::cell(c + 3 * x)] : 0;
+    for (int x = 0; x < inside.cols; ++x) o[x] = !in[x] && w[x] ? object_like[colours.cell(c + 3 * x)] : 0;
   }
   cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * ws.scale)));
   std::vector<std::vector<cv::Point>> parts;

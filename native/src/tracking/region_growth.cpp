@@ -135,7 +135,7 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable
     const uchar* c = image.ptr<uchar>(y);
     uchar* o = candidate.ptr<uchar>(y);
     // Looked up in the band only (inside and beyond the reach come in long runs: the branches predict well).
-    for (int x = 0; x < cols; ++x) o[x] = in[x] ? 255 : n[x] ? table[LogRatioTable::cell(c + 3 * x)] : 0;
+    for (int x = 0; x < cols; ++x) o[x] = in[x] ? 255 : n[x] ? table[colours.cell(c + 3 * x)] : 0;
   }
   cv::morphologyEx(candidate, candidate, cv::MORPH_OPEN, disc_element(std::max(1.0, kOpening * scale)));
   // Too few object-like pixels outside the region to add grow_min_area: nothing grows (the common case,

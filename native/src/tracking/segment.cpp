@@ -8,6 +8,7 @@
 
 #include "cmocap/tracking/assign.hpp"
 #include "cmocap/tracking/boundary_search.hpp"
+#include "cmocap/tracking/brightness.hpp"
 #include "cmocap/tracking/regions.hpp"
 
 namespace cmocap {
@@ -72,11 +73,11 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
 }
 
 Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, const AppearanceModel& model,
-                                  const TrackSettings& s) {
+                                  const TrackSettings& s, double gain) {
   Refinement out;
   out.points = predicted;
   if (!s.graph_cut) {
-    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s);
+    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s, gain);
     return {b.points, b.agreement, b.ok};
   }
   const double band_px = std::max(1.0, s.segment_band);
@@ -88,7 +89,7 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
   const Points local = ws.to_local(predicted);
   const double band = std::max(1.0, band_px * ws.scale);
   const cv::Rect roi(0, 0, ws.image.cols, ws.image.rows);
-  const cv::Mat& image = ws.image;
+  const cv::Mat image = undo_gain(ws.image, gain);
 
   const cv::Mat inside = filled(local, roi);
   cv::Mat grown, shrunk;

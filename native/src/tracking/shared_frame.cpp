@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "cmocap/tracking/brightness.hpp"
 #include "cmocap/tracking/corners.hpp"
 #include "cmocap/tracking/edge_forces.hpp"
 
@@ -21,6 +22,8 @@ void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& sca
   edges_.clear();
   corners_.clear();
   flows_.clear();
+  coarse_.release();
+  gains_.clear();
   bgr_.release();
   grey_.release();
   index_ = -1;  // until loaded: a load that throws leaves an empty slot, not a stale one
@@ -72,6 +75,26 @@ CornerFlows& SharedFrame::flows_from(int from, const LkParameters& lk) {
   std::unique_ptr<CornerFlows>& flows = flows_[{from, lk}];
   if (!flows) flows = std::make_unique<CornerFlows>();
   return *flows;
+}
+
+cv::Mat SharedFrame::coarse_grey() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (coarse_.empty()) coarse_ = cmocap::coarse_grey(grey_);
+  return coarse_;
+}
+
+double SharedFrame::gain_from(SharedFrame& from) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto found = gains_.find(from.index());
+    if (found != gains_.end()) return found->second;
+  }
+  // Both coarse frames taken under their own locks, the estimate under none (two contours may ask at once:
+  // they compute the same value).
+  const double gain = estimate_gain(from.coarse_grey(), coarse_grey());
+  const std::lock_guard<std::mutex> lock(mutex_);
+  gains_[from.index()] = gain;
+  return gain;
 }
 
 uint64_t CornerFlows::key(cv::Point2f corner) {

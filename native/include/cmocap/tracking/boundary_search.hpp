@@ -29,8 +29,9 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; `model` the object's colours learned
 // where the contour was known (start or key frame). The model's outside colours are blended with this
-// frame's (settings.background_update) before the search.
+// frame's (settings.background_update) before the search. `gain`: how much brighter `bgr` is than the
+// model's frame (brightness.hpp); its colours are compared as they would be there.
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
-                               const TrackSettings& settings);
+                               const TrackSettings& settings, double gain = 1.0);
 
 }  // namespace cmocap

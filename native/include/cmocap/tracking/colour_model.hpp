@@ -3,6 +3,8 @@
 // of a closed contour and of a band around it. Cheap to learn and to evaluate per pixel (one lookup), unlike
 // GrabCut's mixtures with a graph cut.
 
+#include <array>
+#include <cstdint>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -24,26 +26,29 @@ ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double 
                                double band_far);
 
 // The outside histogram alone (as learn_colour_model's), for relearning the surroundings each frame; empty
-// when the band has too few pixels.
-cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far);
+// when the band has too few pixels. `gain`: how much brighter `bgr` is than the frame the model it joins
+// was learned in (its colours are counted as they would be there).
+cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
+                           double gain = 1.0);
 
 // The model with its outside histogram blended towards `fresh_outside`: (1 - weight) * model + weight * fresh,
 // so that background appearing later (the object moved on) is known. weight in [0, 1].
 ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight);
 
 // The model's log ratio per colour cell (outside_log_ratio's values), clipped to +-clip: made once, sampled
-// by many searches.
+// by many searches. Colours are looked up in the model's frame's brightness: those of a frame `gain` times
+// as bright are mapped back first (set_gain, brightness.hpp), at no extra cost per lookup.
 class LogRatioTable {
  public:
-  LogRatioTable() = default;  // empty
+  LogRatioTable() { set_gain(1.0); }  // empty
   LogRatioTable(const ColourModel& model, float clip);
   bool empty() const { return table_.empty(); }
+  // Colours looked up from now on come from a frame `gain` (> 0) times as bright as the model's.
+  void set_gain(double gain);
   // Inline: it runs once per sampled pixel.
   float at(const cv::Vec3b& bgr) const { return table_[cell(&bgr[0])]; }
-  // The cell of the BGR colour at bgr[0..2].
-  static size_t cell(const uchar* bgr) {
-    return static_cast<size_t>(((bgr[0] >> kShift) * kBins + (bgr[1] >> kShift)) * kBins + (bgr[2] >> kShift));
-  }
+  // The cell of the BGR colour at bgr[0..2] (after the gain is undone).
+  size_t cell(const uchar* bgr) const { return size_t{offset_[0][bgr[0]]} + offset_[1][bgr[1]] + offset_[2][bgr[2]]; }
   // Per cell, 255 where the log ratio is below `threshold` and 0 elsewhere (a byte lookup for pixel loops).
   std::vector<uchar> below(float threshold) const;
   static constexpr int kBins = 16, kShift = 4;  // bins per channel; 256 / kBins = 2^kShift
@@ -51,6 +56,8 @@ class LogRatioTable {
 
  private:
   std::vector<float> table_;
+  // Per channel and 8-bit value: that channel's part of the cell index (the bin times its stride).
+  std::array<std::array<uint16_t, 256>, 3> offset_;
 };
 
 // The table's log ratio interpolated bilinearly at the positions (map_x, map_y) (CV_32F, any shape, pixel

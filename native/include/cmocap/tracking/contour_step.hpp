@@ -24,6 +24,7 @@ struct ContourRun {
   SideColours sides;      // open contours: the colours either side, learned there too
   SnakeSystem snake;      // made once for the contour's size
   Points whole;           // closed contours: the contour when its region was last this large, moved on by the global motion since
+  double gain = 1.0;      // how much brighter the current frame is than the one the colours were learned in
 };
 
 // (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.

@@ -123,6 +123,11 @@ struct TrackSettings {
   // refinement kept one side of an occluder that split the object; parts re-emerging behind it are found
   // again). Dimensionless in (0, 1); 0 turns it off.
   double reacquire_ratio = 0.8;
+  // Brightness changes (clouds, auto exposure, flicker): each frame's gain against the frame the colours
+  // were learned in (the start or key frame) is followed from frame to frame (the median ratio of the two
+  // frames' grey values, shrunk to 160 px; brightness.hpp) and undone before colours are compared with the
+  // key's. Closed contours with segment only. Default true.
+  bool follow_brightness = true;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
   // Boxes larger than this are segmented (GrabCut) and grown (region growth) downscaled to this many pixels

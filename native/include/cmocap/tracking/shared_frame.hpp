@@ -67,6 +67,10 @@ class SharedFrame {
   const TiledMap& corner_map(int block_size);
   // The corners already tracked from frame `from` into this one with these LK settings.
   CornerFlows& flows_from(int from, const LkParameters& lk);
+  // The grey frame shrunk for brightness estimates (brightness.hpp, coarse_grey), made on first use.
+  cv::Mat coarse_grey();
+  // How much brighter this frame is than `from` (estimate_gain), computed once per pair of frames.
+  double gain_from(SharedFrame& from);
 
  private:
   struct Pyramid {
@@ -81,6 +85,8 @@ class SharedFrame {
   std::map<std::pair<double, double>, std::unique_ptr<TiledMap>> edges_;
   std::map<int, std::unique_ptr<TiledMap>> corners_;
   std::map<std::pair<int, LkParameters>, std::unique_ptr<CornerFlows>> flows_;
+  cv::Mat coarse_;
+  std::map<int, double> gains_;  // by the other frame's index
 };
 
 // The two frames of a step, reused along a sweep: asking for a frame loads it into the slot not holding

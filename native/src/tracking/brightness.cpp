@@ -1,0 +1,89 @@
+#include "cmocap/tracking/brightness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/core/errors.hpp"
+
+namespace cmocap {
+
+namespace {
+
+constexpr uchar kDark = 16;     // below this, quantisation dominates the ratio
+constexpr uchar kClipped = 250;  // a full-resolution pixel this bright may be clipped
+constexpr uchar kBright = 254;  // coarse pixels above this are marked as holding clipped ones
+constexpr size_t kMinPixels = 64;
+
+}  // namespace
+
+cv::Mat coarse_grey(const cv::Mat& grey) {
+  const double shrink = static_cast<double>(kCoarseSide) / std::max(grey.cols, grey.rows);
+  if (grey.empty() || shrink >= 1.0) return grey.clone();
+  cv::Mat out;
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(grey.cols * shrink))),
+                      std::max(1, static_cast<int>(std::lround(grey.rows * shrink))));
+  cv::resize(grey, out, size, 0.0, 0.0, cv::INTER_AREA);
+  // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated.
+  cv::Mat clipped;
+  cv::resize(grey >= kClipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
+  out.setTo(255, clipped > 0);
+  return out;
+}
+
+namespace {
+
+// The median ratio to/from over the pixels whose brightness, as it would be halfway between the frames at
+// the gain `guess` (from * sqrt(guess), to / sqrt(guess)), is in both within what neither frame clips or
+// loses in quantisation there. Choosing by both alike keeps the ratios of moved texture symmetric about the
+// gain (choosing by one frame's value alone favours its darker or brighter pixels); 0 when too few are left.
+double median_ratio(const cv::Mat& from, const cv::Mat& to, double guess) {
+  const double root = std::sqrt(guess);
+  const double high = kBright / std::max(root, 1.0 / root), low = kDark * std::max(root, 1.0 / root);
+  std::vector<float> ratios;
+  ratios.reserve(from.total());
+  for (int y = 0; y < from.rows; ++y) {
+    const uchar* a = from.ptr<uchar>(y);
+    const uchar* b = to.ptr<uchar>(y);
+    for (int x = 0; x < from.cols; ++x) {
+      const double mid_a = a[x] * root, mid_b = b[x] / root;
+      if (std::min(mid_a, mid_b) >= low && std::max(mid_a, mid_b) <= high)
+        ratios.push_back(static_cast<float>(b[x]) / static_cast<float>(std::max<uchar>(a[x], 1)));
+    }
+  }
+  if (ratios.size() < kMinPixels) return 0.0;
+  const auto mid = ratios.begin() + static_cast<long>(ratios.size() / 2);
+  std::nth_element(ratios.begin(), mid, ratios.end());
+  return static_cast<double>(*mid);
+}
+
+}  // namespace
+
+double estimate_gain(const cv::Mat& from, const cv::Mat& to) {
+  if (from.type() != CV_8UC1 || to.type() != CV_8UC1)
+    throw InvalidArgument("estimate_gain: the frames must be 8-bit single-channel images");
+  if (from.size() != to.size()) throw InvalidArgument("estimate_gain: the frames differ in size");
+  // A first guess from all usable pixels, then the pixels chosen by that guess.
+  const double first = median_ratio(from, to, 1.0);
+  if (!(first > 0.0)) return 1.0;
+  const double second = median_ratio(from, to, first);
+  return second > 0.0 ? second : first;
+}
+
+std::vector<uchar> gain_table(double gain) {
+  if (!(gain > 0.0) || !std::isfinite(gain)) throw InvalidArgument("gain_table: the gain must be positive and finite");
+  std::vector<uchar> table(256);
+  for (int v = 0; v < 256; ++v) table[static_cast<size_t>(v)] = cv::saturate_cast<uchar>(v / gain);
+  return table;
+}
+
+cv::Mat undo_gain(const cv::Mat& bgr, double gain) {
+  if (gain == 1.0) return bgr;
+  const std::vector<uchar> table = gain_table(gain);
+  cv::Mat out;
+  cv::LUT(bgr, cv::Mat(1, 256, CV_8U, const_cast<uchar*>(table.data())), out);
+  return out;
+}
+
+}  // namespace cmocap
