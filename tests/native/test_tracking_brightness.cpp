@@ -19,7 +19,6 @@ using cmocap::Points;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const cv::Size kSize(240, 180);
 constexpr double kRadius = 40.0;
 
@@ -37,7 +36,7 @@ cv::Mat grey_of(const cv::Mat& bgr) {
 }
 
 // Disc centre at frame k: 2 px a frame to the right, 1 px down.
-cv::Point2d centre(int k) { return {90.0 + 2.0 * k, 80.0 + 1.0 * k}; }
+glm::dvec2 centre(int k) { return {90.0 + 2.0 * k, 80.0 + 1.0 * k}; }
 
 // The disc's texture (bluish grey) is the background's (the same hue, 1.35 times as bright) made darker: a
 // frame brightened by about that much gives the disc the key's background colours.
@@ -46,19 +45,10 @@ cv::Mat frame(int k, double gain) {
   const cv::Mat skin = tracking_scenes::texture(kSize, {80, 90, 100}, 12.0, 12);
   // The skin moves with the disc (texture LK can follow).
   cv::Mat moved;
-  const cv::Point2d c = centre(k) - centre(0);
+  const glm::dvec2 c = centre(k) - centre(0);
   const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, c.x, 0, 1, c.y);
   cv::warpAffine(skin, moved, shift, kSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
   return scaled(tracking_scenes::paint_disc(background, moved, centre(k).x, centre(k).y, kRadius), gain);
-}
-
-Points circle(cv::Point2d c, double r, int n) {
-  Points p;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * kPi * i / n;
-    p.emplace_back(c.x + r * std::cos(a), c.y + r * std::sin(a));
-  }
-  return p;
 }
 
 double iou_with_disc(const Points& p, int k) {
@@ -78,7 +68,7 @@ double worst_iou(const std::vector<double>& gains, bool follow) {
   cmocap::TrackSettings s;
   s.follow_brightness = follow;
   const int last = static_cast<int>(gains.size()) - 1;
-  const auto tracked = cmocap::track_range(source, 0, last, circle(centre(0), kRadius, 60), {}, true, s);
+  const auto tracked = cmocap::track_range(source, 0, last, tracking_scenes::circle(centre(0), kRadius, 60), {}, true, s);
   double worst = 1.0;
   for (int k = 1; k <= last; ++k) worst = std::min(worst, iou_with_disc(tracked[static_cast<size_t>(k)].points, k));
   return worst;
@@ -129,7 +119,7 @@ TEST(Brightness, BadInputIsRejected) {
 
 TEST(Brightness, ColoursOfABrighterFrameAreLookedUpAsInTheModelsFrame) {
   const cv::Mat image = frame(0, 1.0);
-  const cmocap::ColourModel model = cmocap::learn_colour_model(image, circle(centre(0), kRadius, 60), 2.0, 4.0, 25.0);
+  const cmocap::ColourModel model = cmocap::learn_colour_model(image, tracking_scenes::circle(centre(0), kRadius, 60), 2.0, 4.0, 25.0);
   ASSERT_FALSE(model.empty());
   const cmocap::LogRatioTable plain(model, 3.0f);
   cmocap::LogRatioTable through_gain = plain;

@@ -38,15 +38,6 @@ struct DiscScene {
   }
 };
 
-Points circle(glm::dvec2 c, double r, int n) {
-  Points p;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2.0 * kPi * i / n;
-    p.emplace_back(c.x + r * std::cos(a), c.y + r * std::sin(a));
-  }
-  return p;
-}
-
 }  // namespace
 
 TEST(TrackingSynthetic, TexturedDiscTranslatingAndRotatingStaysOnItsBoundary) {
@@ -58,7 +49,7 @@ TEST(TrackingSynthetic, TexturedDiscTranslatingAndRotatingStaysOnItsBoundary) {
   for (int t = 0; t < count; ++t) frames.push_back(scene.frame(t, background, skin));
   cmocap::InMemoryFrames provider(frames);
 
-  const Points start = circle(scene.centre(0), scene.radius, 48);
+  const Points start = tracking_scenes::circle(scene.centre(0), scene.radius, 48);
   // Sub-pixel settings: a small LK window (less mixing with the static background at the rim), segmentation
   // corrections beyond its pixel precision only, no edge snake (the texture has edges of its own).
   cmocap::TrackSettings ts;
@@ -132,7 +123,7 @@ TEST(TrackingSynthetic, ClassicSnakeShrinksAndEdgesAttract) {
   s.rest_shape = false;
   s.edge_weight = 0.0;
   s.elasticity = 0.05;
-  const Points start = circle({100, 100}, 44.0, 40);
+  const Points start = tracking_scenes::circle({100, 100}, 44.0, 40);
   auto mean_radius = [](const Points& p) {
     double r = 0;
     for (const auto& q : p) r += glm::distance(q, glm::dvec2(100, 100));
@@ -144,7 +135,7 @@ TEST(TrackingSynthetic, ClassicSnakeShrinksAndEdgesAttract) {
   e.iterations = 60;
   EXPECT_NEAR(mean_radius(cmocap::relax_snake(start, true, img, e)), 40.0, 1.0);
   e.gradient_vector_flow = true;
-  EXPECT_NEAR(mean_radius(cmocap::relax_snake(circle({100, 100}, 48.0, 40), true, img, e)), 40.0, 1.5);
+  EXPECT_NEAR(mean_radius(cmocap::relax_snake(tracking_scenes::circle({100, 100}, 48.0, 40), true, img, e)), 40.0, 1.5);
 }
 
 TEST(TrackingSynthetic, BadInputRaisesAndPointsLeavingTheImageAreFlagged) {

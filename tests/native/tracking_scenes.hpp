@@ -6,7 +6,19 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cmocap/contours/contour.hpp"
+
 namespace tracking_scenes {
+
+// A closed contour of n points evenly around the circle of radius r about c.
+inline cmocap::Points circle(glm::dvec2 c, double r, int n) {
+  cmocap::Points p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.14159265358979323846 * i / n;
+    p.emplace_back(c.x + r * std::cos(a), c.y + r * std::sin(a));
+  }
+  return p;
+}
 
 // Smooth random texture of the given mean colour (BGR), reproducible from `seed`.
 inline cv::Mat texture(cv::Size size, cv::Scalar mean, double amplitude, int seed) {
