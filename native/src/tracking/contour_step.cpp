@@ -13,10 +13,9 @@ namespace cmocap {
 
 namespace {
 
-// Gains within this share of 1 are left as they are: within the frame-to-frame estimates' drift over a clip
-// with steady light (their median ratios are quantised to about 0.5 %), and within what the colour cells
-// (16 grey levels) absorb.
-constexpr double kGainTolerance = 0.03;
+// Gains within this share of 1 are left as they are: the frame-to-frame estimates drift by up to 1 % over
+// the DAVIS clip in steady light (their median ratios are quantised to about 0.5 %).
+constexpr double kGainTolerance = 0.015;
 
 // Mean edge strength under the points, [0, 1] (points outside the frame count as no edge).
 double edge_support(const TiledMap& edges, const Points& points) {
