@@ -112,6 +112,7 @@ TEST(Brightness, FramesWithNothingUsableAreTakenAsEquallyBright) {
 TEST(Brightness, BadInputIsRejected) {
   const cv::Mat image = tracking_scenes::texture(kSize, {90, 110, 130}, 60.0, 5);
   EXPECT_THROW(cmocap::estimate_gain(image, grey_of(image)), cmocap::InvalidArgument);
+  EXPECT_THROW(cmocap::coarse_grey(image), cmocap::InvalidArgument);
   EXPECT_THROW(cmocap::estimate_gain(grey_of(image), grey_of(image)(cv::Rect(0, 0, 10, 10))), cmocap::InvalidArgument);
   EXPECT_THROW(cmocap::gain_table(0.0), cmocap::InvalidArgument);
   EXPECT_THROW(cmocap::gain_table(std::nan("")), cmocap::InvalidArgument);

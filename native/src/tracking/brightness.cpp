@@ -19,15 +19,21 @@ constexpr size_t kMinPixels = 64;
 }  // namespace
 
 cv::Mat coarse_grey(const cv::Mat& grey) {
+  if (grey.type() != CV_8UC1) throw InvalidArgument("coarse_grey: the frame must be an 8-bit single-channel image");
   const double shrink = static_cast<double>(kCoarseSide) / std::max(grey.cols, grey.rows);
   if (grey.empty() || shrink >= 1.0) return grey.clone();
   cv::Mat out;
   const cv::Size size(std::max(1, static_cast<int>(std::lround(grey.cols * shrink))),
                       std::max(1, static_cast<int>(std::lround(grey.rows * shrink))));
-  cv::resize(grey, out, size, 0.0, 0.0, cv::INTER_AREA);
+  // Every second row when there are plenty (a view, no copy; read only): half the cost per frame, and a
+  // coarse pixel still averages many.
+  const cv::Mat rows = grey.rows >= 4 * size.height
+                           ? cv::Mat(grey.rows / 2, grey.cols, CV_8U, const_cast<uchar*>(grey.ptr()), 2 * grey.step[0])
+                           : grey;
+  cv::resize(rows, out, size, 0.0, 0.0, cv::INTER_AREA);
   // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated.
   cv::Mat clipped;
-  cv::resize(grey >= kClipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
+  cv::resize(rows >= kClipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
   out.setTo(255, clipped > 0);
   return out;
 }

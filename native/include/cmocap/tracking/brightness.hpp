@@ -7,9 +7,10 @@
 
 namespace cmocap {
 
-// A grey frame (8-bit) shrunk by area averaging to at most kCoarseSide px on its longer side, for
-// estimate_gain: small motions shrink to a fraction of a px, and the estimate costs little. Coarse pixels
-// covering any near-saturated pixel (>= 250, maybe clipped) are set to 255, which estimate_gain skips.
+// A grey frame (8-bit single-channel, else InvalidArgument) shrunk by area averaging (of every second row
+// when it has at least 4 per coarse row) to at most kCoarseSide px on its longer side, for estimate_gain:
+// small motions shrink to a fraction of a px, and the estimate costs little. Coarse pixels covering any
+// near-saturated pixel (>= 250, maybe clipped) are set to 255, which estimate_gain skips.
 constexpr int kCoarseSide = 160;
 cv::Mat coarse_grey(const cv::Mat& grey);
 

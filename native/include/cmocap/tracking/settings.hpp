@@ -126,7 +126,8 @@ struct TrackSettings {
   // Brightness changes (clouds, auto exposure, flicker): each frame's gain against the frame the colours
   // were learned in (the start or key frame) is followed from frame to frame (the median ratio of the two
   // frames' grey values, shrunk to 160 px; brightness.hpp) and undone before colours are compared with the
-  // key's. Closed contours with segment only. Default true.
+  // key's; gains within 1.5 % of 1 (the estimate's drift in steady light) are left as they are. Closed
+  // contours with segment only. Default true.
   bool follow_brightness = true;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count
