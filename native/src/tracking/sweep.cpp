@@ -98,15 +98,17 @@ void Sweep::load_ahead(int to, int keep) {
     if (going_on.empty()) continue;
     try {
       SharedFrame& frame = shared.get(next, keep, to);
-      for (size_t i : going_on)  // the pyramids the next step's LK tracks into
-        if (legs_[i].settings.predict_motion && !legs_[i].anchors.count(next))
-          frame.pyramid(legs_[i].settings.lk_window, legs_[i].settings.lk_levels);
+      for (size_t i : going_on) {  // what the next step into it needs: LK pyramids, the brightness estimate's image
+        const TrackSettings& s = legs_[i].settings;
+        if (legs_[i].anchors.count(next)) continue;
+        if (s.predict_motion) frame.pyramid(s.lk_window, s.lk_levels);
+        if (legs_[i].closed && s.segment && s.follow_brightness) frame.coarse_grey();
+      }
     } catch (const std::exception&) {
       // Loaded ahead only to save time: a frame that fails to load fails when the next step asks for it.
     }
   }
 }
-
 
 void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped) {
   // Once for all these contours: the pyramids, while (in parallel) the corners not picked at the end of the
