@@ -3,7 +3,7 @@
 OpenCV decoding the same frames from an H.264 file (made here with ffmpeg), and with scikit-image's
 active_contour on the same contour and frame. Also how the cost grows with points and resolution.
 
-    /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 24] [--no-alone] [--set name=value ...]
+    /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 24] [--no-alone] [--pairs 7] [--set name=value ...]
 
 The 10 contours are tracked together with cmocap.track_contours (per-frame work shared), on 1 and on 2
 threads; decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
@@ -11,13 +11,15 @@ the slow reference of one track_contour call per contour. The row "default, LK 2
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
 tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
-bench_tracking_davis.py).
+bench_tracking_davis.py). Then the defaults and decoding alternate --pairs times (each ratio from two runs a
+second apart; the median is the figure to quote on a shared machine, where single runs move by 20-40 %).
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """
 import argparse
 import os
 import pathlib
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -51,7 +53,8 @@ def source_frames(count, size):
     return frames, outline
 
 
-def decode_seconds_per_frame(frames, workdir):
+def encode_clip(frames, workdir):
+    """The frames as an H.264 file (ffmpeg, libx264 defaults) in workdir."""
     h, w = frames[0].shape[:2]
     path = pathlib.Path(workdir) / "clip.mp4"
     enc = subprocess.Popen(["ffmpeg", "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "bgr24", "-s",
@@ -61,6 +64,10 @@ def decode_seconds_per_frame(frames, workdir):
         enc.stdin.write(f.tobytes())
     enc.stdin.close()
     enc.wait()
+    return path
+
+
+def decode_seconds_per_frame(path):
     cap = cv2.VideoCapture(str(path), cv2.CAP_FFMPEG)
     n, t0 = 0, time.perf_counter()
     while True:
@@ -99,6 +106,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--frames", type=int, default=24)
     ap.add_argument("--no-alone", action="store_true", help="skip tracking each contour with its own call")
+    ap.add_argument("--pairs", type=int, default=7, help="alternating decode / default-tracking pairs per core count")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     args = ap.parse_args()
     fast = make_settings(cmocap, args.set)
@@ -118,14 +126,24 @@ def main():
     print(f"1920x1080, {args.frames} frames, 10 contours x 50 points, ms per frame (ratio to decoding)")
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
+        clip = encode_clip(frames, tmp)
         for threads in sorted({1, min(2, cores)}):
             use_cores(threads)
-            decode, decoded = decode_seconds_per_frame(frames, tmp)
+            decode, decoded = decode_seconds_per_frame(clip)
             print(f" {threads} thread(s): H.264 decode {1e3 * decode:.1f} ms/frame ({decoded} frames)")
             for name, s in modes:
                 t = track_seconds_per_frame(provider, starts, s, args.frames)
                 results[(name, threads)] = t
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+            # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
+            # the host's slow spells (this machine is shared) fall on both sides of most of them.
+            ratios = []
+            for _ in range(args.pairs):
+                d, _ = decode_seconds_per_frame(clip)
+                ratios.append(track_seconds_per_frame(provider, starts, default, args.frames) / d)
+            if ratios:
+                print(f"  default against decoding, {len(ratios)} alternating pairs: ratios "
+                      f"{' '.join(f'{r:.2f}' for r in ratios)}, median {statistics.median(ratios):.2f}")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)

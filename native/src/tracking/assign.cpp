@@ -89,10 +89,11 @@ struct Chain {
       for (int a = 0; a < width; ++a) {
         double best = kInf;
         int arg = 0;
-        const double* chords_to_a = chord(base[i] + a, step + a);
         // Only p with delta = step + a - p >= 1; unreachable candidates cost infinity and never win. The sums
-        // first (they vectorise), then the minimum.
+        // first (they vectorise), then the minimum. None is reachable when two points share a place along the
+        // contour (step 0): then no chord is looked up either (it would lie before the table).
         const int p_end = static_cast<int>(std::min<long>(width, step + a));
+        const double* chords_to_a = p_end > 0 ? chord(base[i] + a, step + a) : nullptr;
         for (int p = 0; p < p_end; ++p) {
           const double dev = chords_to_a[-p] - expected;
           total_cost[p] = cost[p] + lambda * dev * dev;
