@@ -137,13 +137,16 @@ def main():
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
-            ratios = []
+            decodes, tracks = [], []
             for _ in range(args.pairs):
-                d, _ = decode_seconds_per_frame(clip)
-                ratios.append(track_seconds_per_frame(provider, starts, default, args.frames) / d)
-            if ratios:
+                decodes.append(decode_seconds_per_frame(clip)[0])
+                tracks.append(track_seconds_per_frame(provider, starts, default, args.frames))
+            if decodes:
+                ratios = [t / d for t, d in zip(tracks, decodes)]
                 print(f"  default against decoding, {len(ratios)} alternating pairs: ratios "
-                      f"{' '.join(f'{r:.2f}' for r in ratios)}, median {statistics.median(ratios):.2f}")
+                      f"{' '.join(f'{r:.2f}' for r in ratios)}, median {statistics.median(ratios):.2f} "
+                      f"(median ms/frame: decode {1e3 * statistics.median(decodes):.1f}, "
+                      f"track {1e3 * statistics.median(tracks):.1f})")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)
