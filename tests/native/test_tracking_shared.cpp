@@ -19,8 +19,6 @@ using cmocap::Points;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // A textured square and a textured disc moving their own ways over a textured background.
 std::vector<cv::Mat> two_objects(int count) {
   const cv::Size size(240, 200);
@@ -41,12 +39,6 @@ std::vector<cv::Mat> two_objects(int count) {
     frames.push_back(f);
   }
   return frames;
-}
-
-Points circle(double cx, double cy, double r, int n) {
-  Points p;
-  for (int i = 0; i < n; ++i) p.emplace_back(cx + r * std::cos(2 * kPi * i / n), cy + r * std::sin(2 * kPi * i / n));
-  return p;
 }
 
 Points square(int t, int n) {
@@ -72,7 +64,7 @@ void expect_same(const std::vector<cmocap::TrackedFrame>& a, const std::vector<c
 // an open contour along the square's top edge without segmentation.
 std::vector<cmocap::ContourTrack> three_contours() {
   cmocap::ContourTrack sq{0, 7, square(0, 24), {{4, square(4, 24)}}, true, {}};
-  cmocap::ContourTrack disc{7, 1, circle(153, 127, 35, 30), {}, true, {}};
+  cmocap::ContourTrack disc{7, 1, tracking_scenes::circle({153, 127}, 35, 30), {}, true, {}};
   disc.settings.lk_window = 15;
   cmocap::ContourTrack edge{1, 7, cmocap::resample_by_arc_length({{40, 41}, {80, 41}}, false, 12), {}, false, {}};
   edge.settings.snake_settings.iterations = 5;
@@ -152,7 +144,7 @@ TEST(TrackingShared, FrameTrackerAdvancesAsTrackRangeAndRestartsFromCorrections)
   cmocap::InMemoryFrames frames(two_objects(8));
   cmocap::TrackSettings fast;
   fast.segment = false;
-  const std::vector<cmocap::FrameTracker::Contour> contours{{square(0, 20), true, {}}, {circle(160, 120, 35, 24), true, fast}};
+  const std::vector<cmocap::FrameTracker::Contour> contours{{square(0, 20), true, {}}, {tracking_scenes::circle({160, 120}, 35, 24), true, fast}};
   cmocap::FrameTracker tracker(frames, 0, 6, contours);
   EXPECT_EQ(tracker.frame(), 0);
   EXPECT_EQ(tracker.size(), 2u);

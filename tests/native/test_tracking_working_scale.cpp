@@ -18,14 +18,6 @@ using cmocap::Points;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-Points circle(glm::dvec2 c, double r, int n) {
-  Points p;
-  for (int i = 0; i < n; ++i) p.emplace_back(c.x + r * std::cos(2.0 * kPi * i / n), c.y + r * std::sin(2.0 * kPi * i / n));
-  return p;
-}
-
 // A reddish textured disc of `radius` at `centre` on a yellowish textured background, anti-aliased rim.
 cv::Mat disc_frame(cv::Size size, glm::dvec2 centre, double radius, const cv::Mat& background, const cv::Mat& skin,
                    glm::dvec2 texture_shift) {
@@ -85,7 +77,7 @@ TEST(WorkingScale, ADiscTrackedAtHalfResolutionStaysOnItsBoundaryInClipPixels) {
     frames.push_back(disc_frame(size, centre0 + velocity * static_cast<double>(t), radius, background, skin,
                                 velocity * static_cast<double>(t)));
   cmocap::InMemoryFrames provider(frames);
-  const Points start = circle(centre0, radius, 48);
+  const Points start = tracking_scenes::circle(centre0, radius, 48);
 
   cmocap::TrackSettings s;
   s.working_size = 260;  // half of the clip's width
@@ -106,7 +98,7 @@ TEST(WorkingScale, ADiscTrackedAtHalfResolutionStaysOnItsBoundaryInClipPixels) {
   cmocap::FrameTracker tracker(provider, 0, count - 1, {{start, true, s}});
   for (size_t i = 0; i < start.size(); ++i) EXPECT_LT(glm::distance(tracker.points(0)[i], start[i]), 1e-9);
   tracker.advance();
-  const Points corrected = circle(centre0 + velocity, radius, 48);
+  const Points corrected = tracking_scenes::circle(centre0 + velocity, radius, 48);
   tracker.set_points(0, corrected);
   for (size_t i = 0; i < corrected.size(); ++i) EXPECT_LT(glm::distance(tracker.points(0)[i], corrected[i]), 1e-9);
 }

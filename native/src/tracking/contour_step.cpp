@@ -30,6 +30,8 @@ double edge_support(const TiledMap& edges, const Points& points) {
 
 }  // namespace
 
+bool follows_brightness(bool closed, const TrackSettings& s) { return closed && s.segment && s.follow_brightness; }
+
 void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.current = points;
   run.before.clear();
@@ -69,7 +71,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   // 2. Appearance refinement onto the object boundary (closed contours).
   if (closed && s.segment) {
     // The brightness since the key, followed from frame to frame (kept within a factor of 4).
-    if (s.follow_brightness) run.gain = std::clamp(run.gain * to.gain_from(from), 0.25, 4.0);
+    if (follows_brightness(closed, s)) run.gain = std::clamp(run.gain * to.gain_from(from), 0.25, 4.0);
     const double gain = std::abs(run.gain - 1.0) > kGainTolerance ? run.gain : 1.0;
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;

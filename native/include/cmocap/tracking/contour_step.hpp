@@ -27,6 +27,10 @@ struct ContourRun {
   double gain = 1.0;      // how much brighter the current frame is than the one the colours were learned in
 };
 
+// Whether a step of this contour follows the frames' brightness (closed, refined by segmentation, with
+// settings.follow_brightness): then it needs each frame's coarse_grey.
+bool follows_brightness(bool closed, const TrackSettings& settings);
+
 // (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.
 void restart_run(ContourRun& run, SharedFrame& frame, const Points& points);
 
