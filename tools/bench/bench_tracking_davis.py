@@ -253,6 +253,10 @@ def main():
                   f"mean confidence {cf.mean():.2f}, at the {int(low.sum())} frames with F<0.7: "
                   f"{cf[low].mean() if low.any() else float('nan'):.2f}, at the others {cf[~low].mean():.2f}")
     if args.json:
+        for (name, keys), c in conf.items():  # the tracker's confidence beside each frame's score
+            for frame, entry in results[(name, keys)]["per_frame"].items():
+                if int(frame) in c:
+                    entry["confidence"] = c[int(frame)]
         with open(args.json, "w") as fh:
             json.dump({f"{n}/{k}": r for (n, k), r in results.items()}, fh, indent=1)
     if args.plot:

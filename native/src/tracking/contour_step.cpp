@@ -5,6 +5,7 @@
 
 #include "cmocap/contours/propagate.hpp"
 #include "cmocap/tracking/brightness.hpp"
+#include "cmocap/tracking/confidence.hpp"
 #include "cmocap/tracking/motion.hpp"
 #include "cmocap/tracking/reacquire.hpp"
 #include "cmocap/tracking/region_growth.hpp"
@@ -16,17 +17,6 @@ namespace {
 // Gains within this share of 1 are left as they are: the frame-to-frame estimates drift by up to 1 % over
 // the DAVIS clip in steady light (their median ratios are quantised to about 0.5 %).
 constexpr double kGainTolerance = 0.015;
-
-// Mean edge strength under the points, [0, 1] (points outside the frame count as no edge).
-double edge_support(const TiledMap& edges, const Points& points) {
-  double sum = 0.0;
-  for (const auto& p : points) {
-    const long x = std::lround(p.x), y = std::lround(p.y);
-    if (x >= 0 && y >= 0 && x < edges.size().width && y < edges.size().height)
-      sum += edges.at(static_cast<int>(x), static_cast<int>(y), 0);
-  }
-  return sum / static_cast<double>(points.size());
-}
 
 }  // namespace
 
@@ -58,7 +48,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
 
   // 1. Motion prediction (constant velocity when it is off or finds nothing to track).
   Points guess = run.before.size() == at_from.size() ? extrapolate_contour(run.before, 0, at_from, 1, 2) : at_from;
-  double motion = 0.0, agreement = 1.0;
+  double motion = 0.0, agreement = 1.0, fit = 0.0;
   if (s.predict_motion) {
     const MotionEstimate est = predict_motion(from, to, at_from, closed, s, corners);
     if (!est.global.empty() && !run.whole.empty()) run.whole = apply_motion(est.global, run.whole);
@@ -69,6 +59,8 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   }
 
   // 2. Appearance refinement onto the object boundary (closed contours).
+  LogRatioTable adjusted;  // the key's colours in this frame's brightness, when it changed
+  const LogRatioTable* object_ratio = &run.model.object_ratio;
   if (closed && s.segment) {
     // The brightness since the key, followed from frame to frame (kept within a factor of 4).
     if (follows_brightness(closed, s)) run.gain = std::clamp(run.gain * to.gain_from(from), 0.25, 4.0);
@@ -76,10 +68,8 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
-    LogRatioTable adjusted;
-    if (gain != 1.0) adjusted = run.model.object_ratio, adjusted.set_gain(gain);
-    const LogRatioTable& object_ratio = gain != 1.0 ? adjusted : run.model.object_ratio;
-    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, object_ratio, s).points;
+    if (gain != 1.0) adjusted = run.model.object_ratio, adjusted.set_gain(gain), object_ratio = &adjusted;
+    if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, *object_ratio, s).points;
     if (r.ok && s.reacquire_ratio > 0.0 && run.whole.size() == guess.size()) {
       // Occluders: a region much smaller than the remembered one lost parts behind something in front. The
       // remembered contour is replaced only by one as large (within 2 %), so that parts an occluder covers a
@@ -88,7 +78,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       if (now >= 0.98 * remembered)
         run.whole = guess;
       else if (now < s.reacquire_ratio * remembered)
-        guess = reacquire_parts(to.bgr(), guess, run.whole, object_ratio, s).points;
+        guess = reacquire_parts(to.bgr(), guess, run.whole, *object_ratio, s).points;
     }
   }
 
@@ -96,6 +86,9 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   const SnakeSettings& snake = s.snake_settings;
   const TiledMap& edges = to.edge_map(snake.edge_sigma, snake.edge_contrast);
   if (s.snake) guess = relax_snake(guess, closed, edges, snake, run.snake);
+  // By the key's colours, where the contour ended up: one that took in an occluder or lost a part has
+  // surroundings' colours inside or object colours outside there.
+  if (closed && s.segment) fit = colour_fit(to.bgr(), guess, *object_ratio);
 
   TrackedFrame out;
   out.frame = to.index();
@@ -105,6 +98,9 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   if (closed) {
     c = s.segment ? 0.35 * motion + 0.4 * agreement + 0.25 * support : 0.6 * motion + 0.4 * support;
     if (!s.predict_motion) c = support;
+    // The colours across the contour flag most of the frames where it went wrong (docs/benchmarks.md,
+    // "Confidence").
+    if (s.segment) c = 0.5 * c + 0.5 * fit;
   } else {
     // Edges and static background corners stay strong where an open contour slipped onto another edge; the
     // colours either side do not (docs/benchmarks.md, open contours over parts).
