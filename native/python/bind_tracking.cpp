@@ -289,8 +289,9 @@ void bind_tracking(py::module_& m) {
 Track a contour from `start_frame` to `end_frame` inclusive (end may be before start: backward tracking).
 
 frames: a cmocap.FrameProvider or a list of numpy images. points: (N, 2) contour at start_frame, pixels.
-keys: optional {frame: (N, 2)} user key contours inside the range (returned as given; frames between two
-keys blend tracking from both). closed: closed or open polyline. settings: cmocap.TrackSettings or None.
+keys: optional {frame: (N, 2)} user key contours inside the range (returned as given; between two keys the
+contour is tracked back from the later one, then forward drawn towards that by closeness in time).
+closed: closed or open polyline. settings: cmocap.TrackSettings or None.
 Returns (points, confidence, outside): (F, N, 2) float64 with F = |end - start| + 1 frames in tracking order
 (the first is start_frame), (F,) confidence in [0, 1], (F, N) bool for points outside the image.
 IndexError for frames outside the clip; ValueError for too few points, NaN, wrong shapes, mismatched keys.

@@ -69,6 +69,43 @@ TEST(TrackingSynthetic, TexturedDiscTranslatingAndRotatingStaysOnItsBoundary) {
   EXPECT_NEAR(std::atan2(d.y, d.x), scene.spin * (count - 1), 2.0 / scene.radius);
 }
 
+TEST(TrackingSynthetic, BetweenTwoKeysTheContourStaysOnTheBoundaryAndHandsOverGradually) {
+  // The disc only translates; the key at frame 10 has its points 60 degrees further round than the start's (the
+  // user moved them along the boundary). Averaging the two trackings point by point would cut across the disc
+  // (the midpoint of a 60 degree chord lies 6.7 px inside a 50 px circle).
+  DiscScene scene;
+  scene.spin = 0.0;
+  const cv::Mat background = tracking_scenes::texture(scene.size, {170, 160, 60}, 40.0, 1);
+  const cv::Mat skin = tracking_scenes::texture(scene.size, {40, 70, 190}, 60.0, 2);
+  std::vector<cv::Mat> frames;
+  const int last = 10;
+  for (int t = 0; t <= last; ++t) frames.push_back(scene.frame(t, background, skin));
+  cmocap::InMemoryFrames provider(frames);
+  const int n = 48;
+  const Points start = tracking_scenes::circle(scene.centre(0), scene.radius, n);
+  Points key;
+  for (int i = 0; i < n; ++i) key.push_back(tracking_scenes::circle(scene.centre(last), scene.radius, n)[(i + n / 6) % n]);
+  const auto tracked = cmocap::track_range(provider, 0, last, start, {{last, key}}, true, cmocap::TrackSettings{});
+  ASSERT_EQ(tracked.size(), static_cast<size_t>(last + 1));
+  const auto angle_of_point_0 = [&](int f) {
+    const glm::dvec2 d = tracked[static_cast<size_t>(f)].points[0] - scene.centre(f);
+    return std::atan2(d.y, d.x) * 180.0 / kPi;
+  };
+  double previous = angle_of_point_0(0);
+  for (const auto& f : tracked) {
+    double worst = 0.0;
+    for (const auto& p : f.points) worst = std::max(worst, std::abs(glm::distance(p, scene.centre(f.frame)) - scene.radius));
+    EXPECT_LT(worst, 1.5) << "frame " << f.frame;
+    // Point 0 goes round from the start's 0 degrees to the key's 60, a little every frame.
+    const double a = angle_of_point_0(f.frame);
+    EXPECT_GE(a, previous - 0.5) << "frame " << f.frame;
+    EXPECT_LE(a - previous, 15.0) << "frame " << f.frame;
+    previous = a;
+  }
+  EXPECT_NEAR(angle_of_point_0(last / 2), 30.0, 8.0);
+  EXPECT_NEAR(angle_of_point_0(last), 60.0, 1e-6);
+}
+
 TEST(TrackingSynthetic, OpenContourOnAStraightEdgeMovingAlongItsNormalDoesNotCreep) {
   const cv::Size size(200, 160);
   const cv::Mat left = tracking_scenes::texture({400, 160}, {60, 60, 60}, 30.0, 3);

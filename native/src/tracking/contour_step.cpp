@@ -41,7 +41,8 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
 }
 
-TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>* corners) {
+TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>* corners,
+                      const StepGuide* guide) {
   const TrackSettings& s = run.settings;
   const Points& at_from = run.current;
   const bool closed = run.closed;
@@ -56,6 +57,11 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       guess = est.points;
       motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);
     }
+  }
+
+  if (guide && guide->points.size() == guess.size()) {
+    const double w = std::clamp(guide->weight, 0.0, 1.0);
+    for (size_t i = 0; i < guess.size(); ++i) guess[i] = (1.0 - w) * guess[i] + w * guide->points[i];
   }
 
   // 2. Appearance refinement onto the object boundary (closed contours).

@@ -67,7 +67,7 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
   std::vector<Leg> legs;
   for (size_t i = 0; i < contours.size(); ++i) {
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
-    legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings});
+    legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings, {}});
   }
   sweep_ = std::make_unique<Sweep>(frames, end >= start ? 1 : -1, std::move(legs));
 }
@@ -101,53 +101,55 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   for (size_t k = 0; k < contours.size(); ++k)
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
 
-  // Each contour: a leg forward from its start through every key to its end, and (with keys) a leg back from
-  // its last key to its start; frames between two keys blend the two. Legs of one direction share a sweep.
-  std::vector<LegResults> forward(contours.size()), backward(contours.size());
-  std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> sweeps;
-  std::vector<std::vector<int>> anchor_frames(contours.size());
-  for (size_t k = 0; k < contours.size(); ++k) {
+  // Each contour with keys: first a leg back from its last key to its start, then the leg forward from its
+  // start through every key to its end. Between two keys the leg forward is guided by the leg back: each
+  // step's prediction is moved towards where the leg back had the contour, by closeness in time to the later
+  // key, and then refined in that frame. A frame between keys so gets one contour on the boundary, not the
+  // average of two (which cuts across wherever they disagree), and one key hands over to the next gradually.
+  // Legs of one direction and pass share a sweep.
+  const size_t n = contours.size();
+  std::vector<LegResults> forward(n), backward(n);
+  std::vector<std::vector<int>> anchor_frames(n);
+  std::vector<std::map<int, Points>> anchors(n);
+  std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> back, ahead;
+  for (size_t k = 0; k < n; ++k) {
     const ContourTrack& c = contours[k];
     const int dir = c.end >= c.start ? 1 : -1;
-    std::map<int, Points> anchors{{c.start, c.points}};
+    anchors[k] = {{c.start, c.points}};
     for (const auto& [frame, key] : c.keys)
-      if (frame != c.start) anchors.emplace(frame, key);
-    for (const auto& a : anchors) anchor_frames[k].push_back(a.first);
+      if (frame != c.start) anchors[k].emplace(frame, key);
+    for (const auto& a : anchors[k]) anchor_frames[k].push_back(a.first);
     if (dir < 0) std::reverse(anchor_frames[k].begin(), anchor_frames[k].end());
-    forward[k] = {k, c.start, dir, {}};
-    sweeps[dir].first.push_back({c.start, c.end, anchors, c.closed, c.settings});
-    sweeps[dir].second.push_back(&forward[k]);
     if (anchor_frames[k].size() > 1) {
       const int last_key = anchor_frames[k].back();
       backward[k] = {k, last_key, -dir, {}};
-      sweeps[-dir].first.push_back({last_key, c.start, anchors, c.closed, c.settings});
-      sweeps[-dir].second.push_back(&backward[k]);
+      back[-dir].first.push_back({last_key, c.start, anchors[k], c.closed, c.settings, {}});
+      back[-dir].second.push_back(&backward[k]);
     }
   }
-  for (auto& [dir, sweep] : sweeps) run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second));
+  for (auto& [dir, sweep] : back) run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second));
 
-  std::vector<std::vector<TrackedFrame>> out(contours.size());
-  const cv::Size size = frames.frame_size();
-  for (size_t k = 0; k < contours.size(); ++k) {
+  for (size_t k = 0; k < n; ++k) {
     const ContourTrack& c = contours[k];
     const int dir = c.end >= c.start ? 1 : -1;
-    const std::vector<int>& anchors = anchor_frames[k];
+    std::map<int, StepGuide> guides;
+    const std::vector<int>& keys = anchor_frames[k];
+    for (size_t j = 0; j + 1 < keys.size(); ++j)
+      for (int f = keys[j] + dir; f != keys[j + 1]; f += dir)
+        guides[f] = {backward[k].at(f).points, 1.0 / (std::abs(keys[j + 1] - f) + 1)};
+    forward[k] = {k, c.start, dir, {}};
+    ahead[dir].first.push_back({c.start, c.end, anchors[k], c.closed, c.settings, std::move(guides)});
+    ahead[dir].second.push_back(&forward[k]);
+  }
+  for (auto& [dir, sweep] : ahead) run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second));
+
+  std::vector<std::vector<TrackedFrame>> out(n);
+  const cv::Size size = frames.frame_size();
+  for (size_t k = 0; k < n; ++k) {
+    const ContourTrack& c = contours[k];
+    const int dir = c.end >= c.start ? 1 : -1;
     out[k].push_back({c.start, c.points, 1.0, outside_image(c.points, size)});
-    size_t next = 1;  // the first anchor after the frame
-    for (int f = c.start + dir; f != c.end + dir; f += dir) {
-      while (next < anchors.size() && (anchors[next] - f) * dir < 0) ++next;
-      TrackedFrame t = forward[k].at(f);
-      if (next < anchors.size() && anchors[next] != f) {
-        // Between two keys: blend with the contour tracked back from the later key, by closeness in time.
-        const int a = anchors[next - 1], b = anchors[next];
-        const TrackedFrame& g = backward[k].at(f);
-        const double w = std::abs(f - a) / static_cast<double>(std::abs(b - a));  // weight of the later key
-        for (size_t p = 0; p < t.points.size(); ++p) t.points[p] = (1.0 - w) * t.points[p] + w * g.points[p];
-        t.confidence = (1.0 - w) * t.confidence + w * g.confidence;
-        t.outside = outside_image(t.points, size);
-      }
-      out[k].push_back(std::move(t));
-    }
+    for (int f = c.start + dir; f != c.end + dir; f += dir) out[k].push_back(forward[k].at(f));
   }
   return out;
 }

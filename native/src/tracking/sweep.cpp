@@ -183,7 +183,12 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       restart_run(runs_[i], *b, scale_[i].to_working(anchor->second));
       out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, clip_size_)};
     } else {
-      out[i] = in_clip(scale_[i], step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners_[i] : nullptr),
+      const auto g = legs_[i].guides.find(to);
+      StepGuide guide;
+      if (g != legs_[i].guides.end()) guide = {scale_[i].to_working(g->second.points), g->second.weight};
+      out[i] = in_clip(scale_[i],
+                       step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners_[i] : nullptr,
+                                g != legs_[i].guides.end() ? &guide : nullptr),
                        clip_size_);
     }
     pick_next_corners(i, *b);

@@ -34,9 +34,17 @@ bool follows_brightness(bool closed, const TrackSettings& settings);
 // (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.
 void restart_run(ContourRun& run, SharedFrame& frame, const Points& points);
 
+// Where another tracking of the same contour has it in the step's frame (working px), and how much that is
+// to be trusted against this run's own motion prediction, in [0, 1].
+struct StepGuide {
+  Points points;
+  double weight = 0.0;
+};
+
 // Tracks the run's contour from `from` (its current frame) to `to` and moves the run there. `corners`: the
-// run's motion_corners in `from`, when computed beforehand.
+// run's motion_corners in `from`, when computed beforehand. With a `guide`, the motion prediction is first
+// moved towards it by its weight (point by point), then refined in `to` as usual.
 TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to,
-                      const std::vector<cv::Point2f>* corners = nullptr);
+                      const std::vector<cv::Point2f>* corners = nullptr, const StepGuide* guide = nullptr);
 
 }  // namespace cmocap

@@ -18,12 +18,14 @@
 namespace cmocap {
 
 // One contour's part of a sweep: tracked from frame `first` to `last` (in the sweep's direction),
-// restarted from its anchors (first is one) wherever it passes them.
+// restarted from its anchors (first is one) wherever it passes them, and guided where it has guides
+// (points in clip pixels; StepGuide, contour_step.hpp).
 struct Leg {
   int first = 0, last = 0;
   std::map<int, Points> anchors;
   bool closed = true;
   TrackSettings settings;
+  std::map<int, StepGuide> guides;
 };
 
 class Sweep {

@@ -30,8 +30,9 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
 
 // The contour at every frame from `start` to `end` inclusive (end may be before start: backward), given the
 // contour at `start` and optional user key contours at frames inside the range. At a key the key is returned
-// (confidence 1); between two keys the contours tracked forward from the earlier key and backward from the
-// later one are blended, each weighted by its closeness in time.
+// (confidence 1); between two keys the contour is tracked back from the later key, then forward from the
+// earlier one with each step's prediction drawn towards the contour tracked back by closeness in time to the
+// later key (StepGuide) before it is refined.
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,
                                       const std::map<int, Points>& keys, bool closed, const TrackSettings& settings);
 
