@@ -5,8 +5,9 @@ active_contour on the same contour and frame. Also how the cost grows with point
 
     /usr/bin/python3 tools/bench/bench_tracking_speed.py [--frames 24] [--no-alone] [--pairs 7] [--set name=value ...]
 
-The 10 contours are tracked together with cmocap.track_contours (per-frame work shared), on 1 and on 2
-threads; decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
+The 10 contours (the outline scaled 0.6...1, all closed: the costliest kind) are tracked together with
+cmocap.track_contours (per-frame work shared), on 1 and on 2 threads; the row "1 outline + 9 open" tracks
+the outline and nine open pieces of it instead (the kind of contours the paper draws); decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
 the slow reference of one track_contour call per contour. The row "default, LK 21/30/400" is the default
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
@@ -85,14 +86,24 @@ def contours(outline, count, points):
     return [centre + (base - centre) * (0.6 + 0.4 * k / max(count - 1, 1)) for k in range(count)]
 
 
+def outline_and_pieces(outline, pieces, points):
+    """The outline as one closed contour and `pieces` open contours along it, `points` points each (the kind
+    of contours the paper draws: an outline, and the edges of legs, back and neck)."""
+    ring = cmocap.resample_contour(outline, pieces * points, closed=True)
+    return [(cmocap.resample_contour(outline, points, closed=True), True)] + [
+        (ring[k * points:(k + 1) * points], False) for k in range(pieces)]
+
+
 def track_seconds_per_frame(provider, starts, settings, frames, together=True):
+    """Seconds per frame tracking `starts` (closed contours, or (points, closed) pairs) over `frames` frames."""
+    starts = [s if isinstance(s, tuple) else (s, True) for s in starts]
     t0 = time.perf_counter()
     if together:
-        cmocap.track_contours(provider, [dict(points=p, start_frame=0, end_frame=frames - 1, settings=settings)
-                                         for p in starts])
+        cmocap.track_contours(provider, [dict(points=p, start_frame=0, end_frame=frames - 1, closed=c,
+                                              settings=settings) for p, c in starts])
     else:
-        for p in starts:
-            cmocap.track_contour(provider, 0, p, frames - 1, settings=settings)
+        for p, c in starts:
+            cmocap.track_contour(provider, 0, p, frames - 1, closed=c, settings=settings)
     return (time.perf_counter() - t0) / (frames - 1)
 
 
@@ -122,6 +133,7 @@ def main():
     frames, outline = source_frames(args.frames, (1920, 1080))
     provider = cmocap.InMemoryFrames(frames)
     starts = contours(outline, 10, 50)
+    mixed = outline_and_pieces(outline, 9, 50)
     cores = len(os.sched_getaffinity(0))
     print(f"1920x1080, {args.frames} frames, 10 contours x 50 points, ms per frame (ratio to decoding)")
     results = {}
@@ -135,6 +147,9 @@ def main():
                 t = track_seconds_per_frame(provider, starts, s, args.frames)
                 results[(name, threads)] = t
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
+            t = track_seconds_per_frame(provider, mixed, default, args.frames)
+            print(f"  track_contours, {'default, 1 outline + 9 open':31s}: {1e3 * t:7.1f} ms/frame, "
+                  f"ratio to decoding {t / decode:5.2f}")
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
             decodes, tracks = [], []
