@@ -11,7 +11,6 @@ the confidence for telling frames with F below 0.75 and below 0.65 from the rest
 has a lower confidence than a frame above it (0.5: no better than guessing, 1: every poor frame ranks below
 every good one). Skips (exit 0) when ../shared is absent.
 """
-import argparse
 import json
 import pathlib
 import subprocess
@@ -23,7 +22,7 @@ import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
-from bench_tracking_davis import SHARED  # noqa: E402
+from bench_tracking_davis import overrides_only  # noqa: E402
 
 RUNS = {
     "forward": [],
@@ -59,15 +58,12 @@ def run(name, extra, sets, folder):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
-    args = ap.parse_args()
-    if not (SHARED / "data" / "davis" / "horsejump-high").is_dir():
-        print("skipped: ../shared (DAVIS data) is absent")
+    overrides = overrides_only(__doc__)
+    if overrides is None:
         return 0
     pooled_f, pooled_c = [], []
     with tempfile.TemporaryDirectory() as tmp, ThreadPoolExecutor(2) as pool:
-        results = list(pool.map(lambda item: run(*item, args.set, tmp), RUNS.items()))
+        results = list(pool.map(lambda item: run(*item, overrides, tmp), RUNS.items()))
     print(f"{'run':26s} {'mode':10s} {'mean F':>6s} {'min F':>6s} {'F<0.75':>6s} {'Spearman':>8s}")
     for name, result in results:
         for mode, label in (("cmocap/0", "unassist."), ("cmocap/10", "assisted")):

@@ -47,6 +47,18 @@ SHARED = next((d / "shared" for d in ROOT.parents if (d / "shared" / "eval").is_
 sys.path.insert(0, str(ROOT / "build" / "addon"))
 
 
+def overrides_only(doc):
+    """The --set overrides of a DAVIS benchmark whose command line has only those (docstring `doc`), or None
+    after saying so when ../shared's DAVIS clip is absent."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    args = ap.parse_args()
+    if not (SHARED / "data" / "davis" / "horsejump-high").is_dir():
+        print("skipped: ../shared (DAVIS data) is absent")
+        return None
+    return args.set
+
+
 def variant_sequence(seq_dir, variant, workdir):
     """A renumbered copy (symbolic links) of seq_dir's frames and masks in the order `variant` names."""
     seq = pathlib.Path(seq_dir)

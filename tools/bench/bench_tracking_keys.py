@@ -13,7 +13,6 @@ from the later key, then forward drawn towards it). "Jerk" is the mean length of
 difference over frames, px (lower is smoother; the horse's own motion sets most of it). Orderings and
 perturbations as in bench_tracking_davis.py. Skips (exit 0) when ../shared is absent.
 """
-import argparse
 import pathlib
 import sys
 import tempfile
@@ -23,7 +22,7 @@ import cv2
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from bench_tracking_davis import SHARED, make_settings, perturbed_sequence, variant_sequence  # noqa: E402
+from bench_tracking_davis import SHARED, make_settings, overrides_only, perturbed_sequence, variant_sequence  # noqa: E402
 
 KEY_EVERY = 10
 RUNS = {
@@ -81,16 +80,13 @@ def compare(cmocap, cp, settings, seq):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
-    args = ap.parse_args()
-    if not (SHARED / "data" / "davis" / "horsejump-high").is_dir():
-        print("skipped: ../shared (DAVIS data) is absent")
+    overrides = overrides_only(__doc__)
+    if overrides is None:
         return 0
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     from contour_mocap import cmocap
-    settings = make_settings(cmocap, args.set)
+    settings = make_settings(cmocap, overrides)
     with tempfile.TemporaryDirectory() as tmp:
         seqs = {name: sequence(run, str(pathlib.Path(tmp) / str(k))) for k, (name, run) in enumerate(RUNS.items())}
         with ThreadPoolExecutor(2) as pool:  # the tracking releases the GIL
