@@ -40,7 +40,7 @@ struct LegResults {
   size_t contour;
   int first, dir;
   std::vector<TrackedFrame> frames;  // index |frame - first|; entry 0 unused
-  const TrackedFrame& at(int frame) const { return frames[static_cast<size_t>(std::abs(frame - first))]; }
+  TrackedFrame& at(int frame) { return frames[static_cast<size_t>(std::abs(frame - first))]; }
 };
 
 void run_sweep(FrameProvider& frames, int dir, std::vector<Leg> legs, std::vector<LegResults*> results) {
@@ -134,9 +134,11 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     const int dir = c.end >= c.start ? 1 : -1;
     std::map<int, StepGuide> guides;
     const std::vector<int>& keys = anchor_frames[k];
+    // A pull of 1 / (frames left to the later key + 1) at each step: compounded, the later key's share grows
+    // in proportion to time (a tenth after the first of ten steps, half half way).
     for (size_t j = 0; j + 1 < keys.size(); ++j)
       for (int f = keys[j] + dir; f != keys[j + 1]; f += dir)
-        guides[f] = {backward[k].at(f).points, 1.0 / (std::abs(keys[j + 1] - f) + 1)};
+        guides[f] = {std::move(backward[k].at(f).points), 1.0 / (std::abs(keys[j + 1] - f) + 1)};
     forward[k] = {k, c.start, dir, {}};
     ahead[dir].first.push_back({c.start, c.end, anchors[k], c.closed, c.settings, std::move(guides)});
     ahead[dir].second.push_back(&forward[k]);
@@ -149,7 +151,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     const ContourTrack& c = contours[k];
     const int dir = c.end >= c.start ? 1 : -1;
     out[k].push_back({c.start, c.points, 1.0, outside_image(c.points, size)});
-    for (int f = c.start + dir; f != c.end + dir; f += dir) out[k].push_back(forward[k].at(f));
+    for (int f = c.start + dir; f != c.end + dir; f += dir) out[k].push_back(std::move(forward[k].at(f)));
   }
   return out;
 }
