@@ -44,6 +44,17 @@ TrackSettings settings_or_default(const py::object& settings) {
   return settings.is_none() ? TrackSettings{} : settings.cast<TrackSettings>();
 }
 
+// A Python progress callable as TrackProgress: called with the GIL held; None (or no return value) goes on.
+TrackProgress progress_from(const py::object& progress) {
+  if (progress.is_none()) return {};
+  if (!PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable: progress(done, total)");
+  return [progress](long done, long total) {
+    py::gil_scoped_acquire gil;
+    const py::object go_on = progress(done, total);
+    return go_on.is_none() || go_on.cast<bool>();
+  };
+}
+
 std::map<int, Points> keys_from(const py::object& keys, const std::string& prefix) {
   std::map<int, Points> key_map;
   if (keys.is_none()) return key_map;
@@ -272,28 +283,33 @@ void bind_tracking(py::module_& m) {
   m.def(
       "track_contour",
       [](const py::object& frames, int start_frame, const py::object& points, int end_frame, const py::object& keys,
-         bool closed, const py::object& settings) {
+         bool closed, const py::object& settings, const py::object& progress) {
         const std::shared_ptr<FrameProvider> provider = frames_from(frames);
         const Points start = points_from_array(points, "points");
         const std::map<int, Points> key_map = keys_from(keys, "");
         const TrackSettings s = settings_or_default(settings);
+        const TrackProgress told = progress_from(progress);
         std::vector<TrackedFrame> tracked;
         {
           py::gil_scoped_release release;
-          tracked = track_range(*provider, start_frame, end_frame, start, key_map, closed, s);
+          tracked = track_range(*provider, start_frame, end_frame, start, key_map, closed, s, told);
         }
         return result_arrays(tracked);
       },
       py::arg("frames"), py::arg("start_frame"), py::arg("points"), py::arg("end_frame"), py::arg("keys") = py::none(),
-      py::arg("closed") = true, py::arg("settings") = py::none(), R"doc(
+      py::arg("closed") = true, py::arg("settings") = py::none(), py::arg("progress") = py::none(), R"doc(
 Track a contour from `start_frame` to `end_frame` inclusive (end may be before start: backward tracking).
 
 frames: a cmocap.FrameProvider or a list of numpy images. points: (N, 2) contour at start_frame, pixels.
 keys: optional {frame: (N, 2)} user key contours inside the range (returned as given; between two keys the
 contour is tracked back from the later one, then forward drawn towards that by closeness in time).
 closed: closed or open polyline. settings: cmocap.TrackSettings or None.
+progress: optional callable progress(done, total), called after every frame with the contour-frames tracked
+so far and in all (frames between keys count twice: tracked back, then forward); returning False stops
+tracking there (None or True goes on), and what is returned is what was final by then.
 Returns (points, confidence, outside): (F, N, 2) float64 with F = |end - start| + 1 frames in tracking order
-(the first is start_frame), (F,) confidence in [0, 1], (F, N) bool for points outside the image.
+(the first is start_frame; fewer when progress stopped it: the start frame and the frames reached),
+(F,) confidence in [0, 1], (F, N) bool for points outside the image.
 IndexError for frames outside the clip; ValueError for too few points, NaN, wrong shapes, mismatched keys.
 The GIL is released while tracking.)doc");
 
@@ -321,7 +337,7 @@ Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors a
 
   m.def(
       "track_contours",
-      [](const py::object& frames, const py::sequence& contours) {
+      [](const py::object& frames, const py::sequence& contours, const py::object& progress) {
         const std::shared_ptr<FrameProvider> provider = frames_from(frames);
         if (py::isinstance<py::str>(contours)) throw py::type_error("contours must be a list of dicts");
         std::vector<ContourTrack> jobs;
@@ -339,23 +355,25 @@ Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors a
           c.settings = settings_or_default(d.contains("settings") ? py::object(d["settings"]) : py::none());
           jobs.push_back(std::move(c));
         }
+        const TrackProgress told = progress_from(progress);
         std::vector<std::vector<TrackedFrame>> tracked;
         {
           py::gil_scoped_release release;
-          tracked = track_contours(*provider, jobs);
+          tracked = track_contours(*provider, jobs, told);
         }
         py::list out;
         for (const auto& t : tracked) out.append(result_arrays(t));
         return out;
       },
-      py::arg("frames"), py::arg("contours"), R"doc(
+      py::arg("frames"), py::arg("contours"), py::arg("progress") = py::none(), R"doc(
 Track several contours of one clip together (the per-frame work is shared, contours run in parallel on
 cmocap.get_num_threads() threads). `contours` is a list of dicts with the arguments of track_contour:
 {"points": (N, 2), "start_frame": int, "end_frame": int, "keys": {frame: (N, 2)} (optional),
 "closed": bool (default True), "settings": TrackSettings (optional)}; each may have its own range, keys
 and settings. Returns a list with one (points, confidence, outside) tuple per contour, exactly what
-track_contour returns for it alone. Errors as track_contour (raised before any work), and ValueError
-for a missing or unknown dict field. The GIL is released while tracking.)doc");
+track_contour returns for it alone. progress: as track_contour's, done and total counting every contour's
+frames. Errors as track_contour (raised before any work), and ValueError for a missing or unknown dict
+field. The GIL is released while tracking.)doc");
 
   py::class_<PyFrameTracker>(m, "FrameTracker", R"doc(
 Interactive tracking of several contours, one frame per advance(): results can be shown as they come,

@@ -1,5 +1,5 @@
 # Type stubs for the cmocap extension module. Each area keeps its part in its own headed block.
-from typing import List, Literal, Optional, Sequence, Tuple, Union, overload
+from typing import Callable, List, Literal, Optional, Sequence, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -379,7 +379,8 @@ def interpolate_contour(points_a: Points, frame_a: int, points_b: Points, frame_
 def relax_snake(points: Points, image: npt.NDArray[np.uint8], closed: bool = True,
                 settings: SnakeSettings = ...) -> npt.NDArray[np.float64]: ...
 def track_contour(frames: Frames, start_frame: int, points: Points, end_frame: int,
-                  keys: Optional[dict] = None, closed: bool = True, settings: Optional[TrackSettings] = None
+                  keys: Optional[dict] = None, closed: bool = True, settings: Optional[TrackSettings] = None,
+                  progress: Optional[Callable[[int, int], Optional[bool]]] = None
                   ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.bool_]]: ...
 def track_step(frames: Frames, from_frame: int, to_frame: int, points: Points, previous: Optional[Points] = None,
                closed: bool = True, settings: Optional[TrackSettings] = None
@@ -391,7 +392,8 @@ FrameResult = Tuple[npt.NDArray[np.float64], float, npt.NDArray[np.bool_]]      
 
 # Several contours together, per-frame work shared, contours in parallel. Each dict: {"points", "start_frame",
 # "end_frame", optional "keys", "closed", "settings"}; result k == track_contour of contour k alone.
-def track_contours(frames: Frames, contours: Sequence[dict]) -> List[TrackResult]: ...
+def track_contours(frames: Frames, contours: Sequence[dict],
+                   progress: Optional[Callable[[int, int], Optional[bool]]] = None) -> List[TrackResult]: ...
 
 
 class FrameTracker:

@@ -140,6 +140,48 @@ TEST(TrackingShared, ContoursTrackedTogetherGetExactlyTheirResultsAlone) {
   for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT(glm::distance(square_track.back().points[i], truth[i]), 2.0);
 }
 
+TEST(TrackingShared, ProgressCountsEveryContourFrameAndStoppingKeepsWhatIsFinal) {
+  cmocap::InMemoryFrames frames(two_objects(8));
+  const std::vector<cmocap::ContourTrack> contours = three_contours();
+  // The square back from its key at 4 to 0 (4 frames), then forward 0..7 (7); the disc 7..1 (6); the edge 1..7 (6).
+  const long total = 4 + 7 + 6 + 6;
+  std::vector<std::pair<long, long>> calls;
+  const auto full = cmocap::track_contours(frames, contours, [&](long done, long all) {
+    calls.emplace_back(done, all);
+    return true;
+  });
+  ASSERT_FALSE(calls.empty());
+  for (size_t k = 0; k < calls.size(); ++k) {
+    EXPECT_EQ(calls[k].second, total);
+    if (k > 0) {
+      EXPECT_GT(calls[k].first, calls[k - 1].first);
+    }
+  }
+  EXPECT_EQ(calls.back().first, total);
+  expect_same(full[0], cmocap::track_contours(frames, contours)[0]);  // progress changes nothing
+
+  // Stopped while the square is tracked back from its key (nothing is final yet), and later: each result is
+  // the start frame and the frames reached, exactly as in the full run.
+  for (const long stop : {2L, 4L, 10L, 22L}) {
+    SCOPED_TRACE("stopped after " + std::to_string(stop));
+    long stopped_at = 0;  // several contours may step in one frame: the count passes `stop` by up to their number
+    const auto part = cmocap::track_contours(frames, contours, [&](long done, long) {
+      stopped_at = done;
+      return done < stop;
+    });
+    size_t frames_kept = 0;
+    for (size_t k = 0; k < contours.size(); ++k) {
+      ASSERT_GE(part[k].size(), 1u);
+      ASSERT_LE(part[k].size(), full[k].size());
+      expect_same(part[k], {full[k].begin(), full[k].begin() + static_cast<long>(part[k].size())});
+      frames_kept += part[k].size() - 1;
+    }
+    // Nothing is final while the square is tracked back; then every contour-frame of the pass forward so far.
+    EXPECT_EQ(static_cast<long>(frames_kept), std::max(0L, stopped_at - 4));
+    EXPECT_LT(stopped_at, stop + 3);
+  }
+}
+
 TEST(TrackingShared, FrameTrackerAdvancesAsTrackRangeAndRestartsFromCorrections) {
   cmocap::InMemoryFrames frames(two_objects(8));
   cmocap::TrackSettings fast;

@@ -63,6 +63,30 @@ def test_keys_are_returned_as_given_and_step_matches_range():
     assert 0.0 <= c <= 1.0 and out.shape == (8,)
 
 
+def test_progress_is_told_every_frame_and_stopping_keeps_what_is_final():
+    frames = cmocap.InMemoryFrames(square_scene())
+    keys = {3: square_points(3)}
+    calls = []
+    full = cmocap.track_contour(frames, 0, square_points(0), 5, keys=keys, progress=lambda d, t: calls.append((d, t)))
+    # Frames 1..3 tracked back from the key, then 1..5 forward.
+    assert calls == [(d, 8) for d in range(1, 9)]
+    pts, conf, out = cmocap.track_contour(frames, 0, square_points(0), 5, keys=keys, progress=lambda d, t: d < 5)
+    assert pts.shape == (3, 8, 2) and conf.shape == (3,) and out.shape == (3, 8)
+    np.testing.assert_array_equal(pts, full[0][:3])
+    np.testing.assert_array_equal(conf, full[1][:3])
+    together = cmocap.track_contours(frames, [dict(points=square_points(0), start_frame=0, end_frame=5)],
+                                     progress=lambda d, t: d < 2)
+    assert together[0][0].shape == (3, 8, 2)
+
+
+def test_progress_errors_reach_the_caller():
+    frames = square_scene()
+    with pytest.raises(ZeroDivisionError):
+        cmocap.track_contour(frames, 0, square_points(0), 5, progress=lambda d, t: 1 / 0)
+    with pytest.raises(TypeError, match="progress must be callable"):
+        cmocap.track_contour(frames, 0, square_points(0), 5, progress=3)
+
+
 def test_extrapolation_and_interpolation_are_exact_on_linear_motion():
     a, b = square_points(1), square_points(2)
     np.testing.assert_allclose(cmocap.extrapolate_contour(a, 1, b, 2, 5), square_points(5), atol=1e-12)

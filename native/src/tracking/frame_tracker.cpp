@@ -40,21 +40,35 @@ struct LegResults {
   size_t contour;
   int first, dir;
   std::vector<TrackedFrame> frames;  // index |frame - first|; entry 0 unused
+  int reached = 0;                   // frames after `first` tracked so far
   TrackedFrame& at(int frame) { return frames[static_cast<size_t>(std::abs(frame - first))]; }
 };
 
-void run_sweep(FrameProvider& frames, int dir, std::vector<Leg> legs, std::vector<LegResults*> results) {
-  if (legs.empty()) return;
+// Frames each contour is tracked through, both passes: the progress's total.
+long contour_frames(const std::vector<Leg>& legs) {
+  long total = 0;
+  for (const Leg& leg : legs) total += std::abs(leg.last - leg.first);
+  return total;
+}
+
+// Tracks the legs through their frames, counting each leg's frame into `done` and asking `progress` after
+// every frame. Returns false when progress said stop (the legs' results so far are kept).
+bool run_sweep(FrameProvider& frames, int dir, std::vector<Leg> legs, std::vector<LegResults*> results,
+               const TrackProgress& progress, long& done, long total) {
+  if (legs.empty()) return true;
   for (size_t i = 0; i < legs.size(); ++i) results[i]->frames.resize(static_cast<size_t>(std::abs(legs[i].last - legs[i].first)) + 1);
   Sweep sweep(frames, dir, std::move(legs));
   while (!sweep.done()) {
     std::vector<std::optional<TrackedFrame>> step = sweep.advance();
     for (size_t i = 0; i < step.size(); ++i)
-      if (step[i]) {
+      if (step[i] && step[i]->frame != results[i]->first) {  // a leg starting after the sweep is given its start
         LegResults& r = *results[i];
         r.frames[static_cast<size_t>(std::abs(step[i]->frame - r.first))] = std::move(*step[i]);
+        ++r.reached, ++done;
       }
+    if (progress && !progress(done, total)) return false;
   }
+  return true;
 }
 
 }  // namespace
@@ -97,7 +111,8 @@ Points FrameTracker::points(size_t i) const {
   return sweep_->points(i);
 }
 
-std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours) {
+std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
+                                                      const TrackProgress& progress) {
   for (size_t k = 0; k < contours.size(); ++k)
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
 
@@ -127,7 +142,13 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
       back[-dir].second.push_back(&backward[k]);
     }
   }
-  for (auto& [dir, sweep] : back) run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second));
+  // The total is known before the legs forward are made: they run from every contour's start to its end.
+  long total = 0, done = 0;
+  for (const auto& entry : back) total += contour_frames(entry.second.first);
+  for (const ContourTrack& c : contours) total += std::abs(c.end - c.start);
+  bool going = true;
+  for (auto& [dir, sweep] : back)
+    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
 
   for (size_t k = 0; k < n; ++k) {
     const ContourTrack& c = contours[k];
@@ -143,7 +164,8 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     ahead[dir].first.push_back({c.start, c.end, anchors[k], c.closed, c.settings, std::move(guides)});
     ahead[dir].second.push_back(&forward[k]);
   }
-  for (auto& [dir, sweep] : ahead) run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second));
+  for (auto& [dir, sweep] : ahead)
+    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
 
   std::vector<std::vector<TrackedFrame>> out(n);
   const cv::Size size = frames.frame_size();
@@ -151,7 +173,9 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     const ContourTrack& c = contours[k];
     const int dir = c.end >= c.start ? 1 : -1;
     out[k].push_back({c.start, c.points, 1.0, outside_image(c.points, size)});
-    for (int f = c.start + dir; f != c.end + dir; f += dir) out[k].push_back(std::move(forward[k].at(f)));
+    // Stopped early: the frames the leg forward reached.
+    for (int f = c.start + dir, n_done = 0; n_done < forward[k].reached; f += dir, ++n_done)
+      out[k].push_back(std::move(forward[k].at(f)));
   }
   return out;
 }

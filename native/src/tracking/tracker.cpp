@@ -47,8 +47,9 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
 }
 
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,
-                                      const std::map<int, Points>& keys, bool closed, const TrackSettings& settings) {
-  return track_contours(frames, {ContourTrack{start, end, at_start, keys, closed, settings}}).front();
+                                      const std::map<int, Points>& keys, bool closed, const TrackSettings& settings,
+                                      const TrackProgress& progress) {
+  return track_contours(frames, {ContourTrack{start, end, at_start, keys, closed, settings}}, progress).front();
 }
 
 }  // namespace cmocap

@@ -59,7 +59,9 @@ struct ContourTrack {
 };
 
 // track_range for several contours at once (each may have its own range, keys and settings), sharing
-// per-frame work: result k equals track_range of contour k alone. Throws as track_range, before any work.
-std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours);
+// per-frame work: result k equals track_range of contour k alone. Throws as track_range, before any work;
+// `progress` as track_range's (`done` counts every contour's frames).
+std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
+                                                      const TrackProgress& progress = {});
 
 }  // namespace cmocap

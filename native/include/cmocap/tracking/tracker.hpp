@@ -2,6 +2,7 @@
 // Tracking a contour through a clip: per step, a robust motion prediction, appearance refinement onto the
 // object boundary (closed contours) and the snake, with a confidence the user interface can flag.
 
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -16,10 +17,15 @@ struct TrackedFrame {
   int frame = 0;
   Points points;
   // How likely the contour is on its feature, [0, 1]: support of the motion fit (corners tracked and
-  // inliers), agreement of prediction and segmentation, and edge strength under the points.
+  // inliers), agreement of prediction and segmentation, edge strength under the points and (closed
+  // contours) the key's colours across it (docs/api.md, "Confidence").
   double confidence = 0.0;
   std::vector<bool> outside;  // per point: outside the image (x or y beyond the pixel centres' range +-0.5)
 };
+
+// Told after each frame of a long tracking call how many contour-frames are done of how many; returns
+// whether to go on.
+using TrackProgress = std::function<bool(long done, long total)>;
 
 // One step from frame `from` to frame `to` (any two frames, usually neighbours). `before` is the contour at
 // the frame before `from` in the tracking direction, or empty; it gives a constant-velocity guess used when
@@ -33,8 +39,14 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
 // (confidence 1); between two keys the contour is tracked back from the later key, then forward from the
 // earlier one with each step's prediction drawn towards the contour tracked back by closeness in time to the
 // later key (StepGuide) before it is refined.
+// `progress`, when given, is called after every frame with the frames tracked so far and in all (with keys
+// the contour is tracked through the frames between them twice, so the total counts them twice); when it
+// returns false tracking stops there and the result holds the frames already final: the start frame, then
+// as many frames in tracking order as were reached (a prefix of the full result; only the start frame when
+// it stopped while tracking back from a key).
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,
-                                      const std::map<int, Points>& keys, bool closed, const TrackSettings& settings);
+                                      const std::map<int, Points>& keys, bool closed, const TrackSettings& settings,
+                                      const TrackProgress& progress = {});
 
 // The flags of TrackedFrame::outside for an image of `size`.
 std::vector<bool> outside_image(const Points& points, cv::Size size);
