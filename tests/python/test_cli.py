@@ -2,6 +2,7 @@
 tracked frames reach the output file."""
 import json
 import os
+import signal
 import subprocess
 import sys
 
@@ -151,3 +152,40 @@ def test_track_reports_file_and_range_problems(moving_square, tmp_path, capsys):
     assert track("--contour", "tail") == 1
     assert "has no contour named tail" in capsys.readouterr().err
     assert not (tmp_path / "out.json").exists()  # nothing written when anything failed
+
+
+def test_ctrl_c_stops_tracking_and_keeps_what_was_tracked(tmp_path):
+    # 300 frames of a square swaying left and right: long enough to interrupt at a tenth of the way.
+    folder = tmp_path / "long"
+    folder.mkdir()
+    texture = np.random.default_rng(4).integers(170, 255, size=(40, 40)).astype(np.uint8)
+    count = 300
+    for i in range(count):
+        frame = np.full((120, 160), 30, np.uint8)
+        x = 60 + int(round(20 * np.sin(i / 10)))
+        frame[40:80, x:x + 40] = texture
+        cmocap.write_image(str(folder / f"{i:03d}.png"), frame)
+    box = np.array([[60, 40], [99, 40], [99, 79], [60, 79]], float)
+    contours = tmp_path / "in.json"
+    cf.save(cf.ContourFile([cf.Contour("box", True, {}, keys={0: box})]), contours)
+    out = tmp_path / "out.json"
+    env = dict(os.environ, PYTHONPATH=str(ADDON_STAGE))
+    run = subprocess.Popen([sys.executable, "-m", "contour_mocap.core.cli", "track", "--video", str(folder),
+                            "--contours", str(contours), "--out", str(out)], stderr=subprocess.PIPE, text=True, env=env)
+    first = run.stderr.readline()
+    assert first.startswith("tracking: 10 % (")
+    run.send_signal(signal.SIGINT)
+    rest = run.stderr.read()
+    assert run.wait() == 130
+    assert "stopped by Ctrl-C; the frames tracked by then are written to" in rest
+    kept = cf.load(out).contours[0].tracked
+    # The start frame and the first frames tracked, a tenth or more but not all.
+    assert count // 10 < len(kept) < count and sorted(kept) == list(range(len(kept)))
+    assert f"box: tracked {len(kept)} frames of {count}" in rest
+    # They are the frames a full run gives.
+    full = tmp_path / "full.json"
+    assert cli.main(["track", "--video", str(folder), "--contours", str(contours), "--out", str(full)]) == 0
+    whole = cf.load(full).contours[0].tracked
+    assert len(whole) == count
+    for frame, tracked in kept.items():
+        np.testing.assert_array_equal(tracked.points, whole[frame].points)

@@ -3,11 +3,13 @@
     python3 -m contour_mocap.core.cli track --video CLIP --contours IN.json --out OUT.json [--start F] [--end F]
     python3 -m contour_mocap.core.cli feature --video CLIP --frame F --out IMAGE.png [feature options]
 
-Exit status: 0 done, 1 failed (the reason on stderr), 2 bad command line.
+Exit status: 0 done, 1 failed (the reason on stderr), 2 bad command line, 130 stopped by Ctrl-C (track: what
+was tracked by then is written).
 """
 
 import argparse
 import os
+import signal
 import sys
 
 from . import contour_file
@@ -18,6 +20,10 @@ DEFAULT_CACHE_MB = 256
 
 class CliError(Exception):
     """A failure to report in one line, without a traceback."""
+
+
+class TrackingStopped(Exception):
+    """Tracking stopped by Ctrl-C, after the frames tracked by then were written."""
 
 
 def _parser():
@@ -108,16 +114,37 @@ def _track_job(cmocap, frames, contour, start, end):
 
 
 def _store(contour, job, result):
+    """Stores the tracked frames (all of the job's range, or its first ones when tracking was stopped);
+    returns how many there were and how many the range has."""
     tracked, confidence, outside = result[0], result[1], result[2]
     start, end = job["start_frame"], job["end_frame"]
     step = 1 if end >= start else -1
     order = range(start, end + step, step)
-    if len(tracked) != len(order) or len(confidence) != len(order):
+    if len(tracked) > len(order) or len(confidence) != len(tracked):
         raise CliError(f"contour {contour.name!r}: the tracker returned {len(tracked)} frames for a range of {len(order)}")
-    for i, frame in enumerate(order):
+    for i, frame in zip(range(len(tracked)), order):
         flags = tuple(int(j) for j in outside[i].nonzero()[0])
         contour.tracked[frame] = contour_file.TrackedFrame(tracked[i], float(confidence[i]), flags)
-    return len(order)
+    return len(tracked), len(order)
+
+
+class _Progress:
+    """The tracker's progress on stderr, every tenth of the work, and Ctrl-C as a request to stop after the
+    frame being tracked (so that what was tracked is kept)."""
+
+    def __init__(self):
+        self.stopped = False
+        self.shown = 0
+
+    def __call__(self, done, total):
+        tenth = 10 * done // max(total, 1)
+        if tenth > self.shown:
+            self.shown = tenth
+            print(f"tracking: {10 * tenth} % ({done} of {total} contour-frames)", file=sys.stderr, flush=True)
+        return not self.stopped
+
+    def stop(self, *_):
+        self.stopped = True
 
 
 def _video_path(args, shot):
@@ -140,14 +167,21 @@ def run_track(args, cmocap):
     # All contours in one call: each frame is decoded and prepared once for all of them.
     jobs = [_track_job(cmocap, frames, contour, args.start, args.end) for contour in chosen]
     # (Each job was checked above, naming its contour; the tracker's own checks name it by its place.)
-    results = cmocap.track_contours(frames, jobs)
+    progress = _Progress()
+    interrupt = signal.signal(signal.SIGINT, progress.stop)  # the command line runs in the main thread
+    try:
+        results = cmocap.track_contours(frames, jobs, progress=progress)
+    finally:
+        signal.signal(signal.SIGINT, interrupt)
     for contour, job, result in zip(chosen, jobs, results):
-        count = _store(contour, job, result)
-        print(f"{contour.name}: tracked {count} frames", file=sys.stderr)
+        count, of = _store(contour, job, result)
+        print(f"{contour.name}: tracked {count} frames" + (f" of {of}" if count < of else ""), file=sys.stderr)
     if shot.video is None and args.video:
         shot.video = args.video
     shot.frame_size = tuple(frames.frame_size)
     contour_file.save(shot, args.out)
+    if progress.stopped:
+        raise TrackingStopped(f"the frames tracked by then are written to {args.out}")
 
 
 def run_feature(args, cmocap):
@@ -172,6 +206,12 @@ def main(argv=None):
         message = error.args[0] if isinstance(error, KeyError) and error.args else error
         print(f"contour_mocap: {args.command}: {message}", file=sys.stderr)
         return 1
+    except TrackingStopped as stopped:
+        print(f"contour_mocap: {args.command}: stopped by Ctrl-C; {stopped}", file=sys.stderr)
+        return 130
+    except KeyboardInterrupt:
+        print(f"contour_mocap: {args.command}: stopped by Ctrl-C", file=sys.stderr)
+        return 130
     return 0
 
 
