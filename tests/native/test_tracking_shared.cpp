@@ -180,6 +180,12 @@ TEST(TrackingShared, ProgressCountsEveryContourFrameAndStoppingKeepsWhatIsFinal)
     EXPECT_EQ(static_cast<long>(frames_kept), std::max(0L, stopped_at - 4));
     EXPECT_LT(stopped_at, stop + 3);
   }
+  // Keys in both directions (the disc, tracked backward, gets one too): stopped in the first sweep back, the
+  // other contour's leg back never ran.
+  std::vector<cmocap::ContourTrack> keyed = contours;
+  keyed[1].keys[4] = tracking_scenes::circle({153, 127}, 35, 30);
+  const auto stopped = cmocap::track_contours(frames, keyed, [](long, long) { return false; });
+  for (const auto& result : stopped) EXPECT_EQ(result.size(), 1u);
 }
 
 TEST(TrackingShared, FrameTrackerAdvancesAsTrackRangeAndRestartsFromCorrections) {

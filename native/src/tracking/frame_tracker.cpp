@@ -150,7 +150,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   for (auto& [dir, sweep] : back)
     if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
 
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = 0; k < n && going; ++k) {  // (stopped while tracking back: not every leg back has results)
     const ContourTrack& c = contours[k];
     const int dir = c.end >= c.start ? 1 : -1;
     std::map<int, StepGuide> guides;
