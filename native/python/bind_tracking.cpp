@@ -45,8 +45,15 @@ TrackSettings settings_or_default(const py::object& settings) {
 }
 
 // A Python progress callable as TrackProgress: called with the GIL held; None (or no return value) goes on.
+// Without one, Ctrl-C is still looked for after every frame, so that a long call stops with
+// KeyboardInterrupt instead of when it is done.
 TrackProgress progress_from(const py::object& progress) {
-  if (progress.is_none()) return {};
+  if (progress.is_none())
+    return [](long, long) {
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      return true;
+    };
   if (!PyCallable_Check(progress.ptr())) throw py::type_error("progress must be callable: progress(done, total)");
   return [progress](long done, long total) {
     py::gil_scoped_acquire gil;
@@ -311,7 +318,7 @@ Returns (points, confidence, outside): (F, N, 2) float64 with F = |end - start| 
 (the first is start_frame; fewer when progress stopped it: the start frame and the frames reached),
 (F,) confidence in [0, 1], (F, N) bool for points outside the image.
 IndexError for frames outside the clip; ValueError for too few points, NaN, wrong shapes, mismatched keys.
-The GIL is released while tracking.)doc");
+The GIL is released while tracking; Ctrl-C raises KeyboardInterrupt after the frame being tracked.)doc");
 
   m.def(
       "track_step",

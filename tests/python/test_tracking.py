@@ -1,7 +1,14 @@
 """cmocap.track_contour / track_step and the contour helpers from Python, with known answers."""
+import os
+import signal
+import subprocess
+import sys
+import time
+
 import numpy as np
 import pytest
 
+from conftest import ADDON_STAGE
 from contour_mocap import cmocap
 
 
@@ -85,6 +92,46 @@ def test_progress_errors_reach_the_caller():
         cmocap.track_contour(frames, 0, square_points(0), 5, progress=lambda d, t: 1 / 0)
     with pytest.raises(TypeError, match="progress must be callable"):
         cmocap.track_contour(frames, 0, square_points(0), 5, progress=3)
+
+
+CTRL_C_SCRIPT = """
+import sys, time
+import numpy as np
+from contour_mocap import cmocap
+texture = np.random.default_rng(1).integers(150, 255, (40, 40, 3)).astype(np.uint8)
+frames = []
+for i in range(800):
+    frame = np.full((120, 160, 3), 30, np.uint8)
+    x = 60 + int(round(20 * np.sin(i / 10)))
+    frame[40:80, x:x + 40] = texture
+    frames.append(frame)
+box = np.array([[60, 40], [99, 40], [99, 79], [60, 79]], float)
+interrupt = sys.argv[1] == "interrupt"
+print("tracking", flush=True)
+t0 = time.perf_counter()
+try:
+    cmocap.track_contour(frames, 0, box, 799)
+    print("done", time.perf_counter() - t0, flush=True)
+except KeyboardInterrupt:
+    print("interrupted", time.perf_counter() - t0, flush=True)
+"""
+
+
+def test_ctrl_c_stops_a_long_call_without_progress():
+    # The same call run to its end, then interrupted a fifth of the way (as long as the run took): it must
+    # stop long before it would have ended.
+    env = dict(os.environ, PYTHONPATH=str(ADDON_STAGE))
+    whole = subprocess.run([sys.executable, "-c", CTRL_C_SCRIPT, "whole"], capture_output=True, text=True, env=env)
+    word, seconds = whole.stdout.split()[-2:]
+    assert word == "done"
+    run = subprocess.Popen([sys.executable, "-c", CTRL_C_SCRIPT, "interrupt"], stdout=subprocess.PIPE, text=True,
+                           env=env)
+    assert run.stdout.readline() == "tracking\n"
+    time.sleep(float(seconds) / 5)
+    run.send_signal(signal.SIGINT)
+    word, took = run.stdout.read().split()
+    run.wait()
+    assert word == "interrupted" and float(took) < 0.6 * float(seconds), (took, seconds)
 
 
 def test_extrapolation_and_interpolation_are_exact_on_linear_motion():
