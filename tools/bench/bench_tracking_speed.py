@@ -13,7 +13,8 @@ with the LK settings used before (window 21 px, 30 iterations, 400 corners per c
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
 tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
 bench_tracking_davis.py). Then the defaults and decoding alternate --pairs times (each ratio from two runs a
-second apart; the median is the figure to quote on a shared machine, where single runs move by 20-40 %).
+second apart; the median is the figure to quote on a shared machine, where single runs move by 20-40 %), with a
+check of how much of its second core the host gives before and after them.
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """
@@ -107,9 +108,34 @@ def track_seconds_per_frame(provider, starts, settings, frames, together=True):
     return (time.perf_counter() - t0) / (frames - 1)
 
 
+def two_thread_gain(rounds=5):
+    """How much faster a plain OpenCV job (a blur of a 4K frame) runs on 2 threads than on 1 right now: what
+    this shared host is giving the second core (2.0: all of it)."""
+    image = np.random.default_rng(0).integers(0, 255, (2160, 3840, 3), dtype=np.uint8)
+    seconds = {}
+    for threads in (1, 2, 1, 2):
+        cv2.setNumThreads(threads)
+        t0 = time.perf_counter()
+        for _ in range(rounds):
+            cv2.GaussianBlur(image, (0, 0), 3)
+        seconds[threads] = min(seconds.get(threads, float("inf")), time.perf_counter() - t0)
+    return seconds[1] / seconds[2]
+
+
+ALL_CORES = sorted(os.sched_getaffinity(0))
+
+
 def use_cores(count):
-    """Limits this process (FFmpeg's decoder threads included) to `count` cores and OpenCV to as many threads."""
-    os.sched_setaffinity(0, set(sorted(os.sched_getaffinity(0))[:count]))
+    """Limits this process to the first `count` of the cores it started with, and OpenCV to as many threads.
+    Every thread of the process is limited (os.sched_setaffinity(0) alone limits only the calling thread, and
+    threads started later, FFmpeg's decoder threads among them, inherit its cores: going from 1 core back to 2
+    must widen the calling thread's set again, from the set the process started with)."""
+    cores = set(ALL_CORES[:count])
+    for thread in os.listdir("/proc/self/task"):
+        try:
+            os.sched_setaffinity(int(thread), cores)
+        except OSError:  # the thread ended meanwhile
+            pass
     cmocap.set_num_threads(count)
 
 
@@ -134,7 +160,7 @@ def main():
     provider = cmocap.InMemoryFrames(frames)
     starts = contours(outline, 10, 50)
     mixed = outline_and_pieces(outline, 9, 50)
-    cores = len(os.sched_getaffinity(0))
+    cores = len(ALL_CORES)
     print(f"1920x1080, {args.frames} frames, 10 contours x 50 points, ms per frame (ratio to decoding)")
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -153,9 +179,15 @@ def main():
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
             decodes, tracks = [], []
+            gain_before = two_thread_gain() if threads == 2 and args.pairs else None
+            use_cores(threads)
             for _ in range(args.pairs):
                 decodes.append(decode_seconds_per_frame(clip)[0])
                 tracks.append(track_seconds_per_frame(provider, starts, default, args.frames))
+            if gain_before is not None:
+                print(f"  host check: a blur on 2 threads runs {gain_before:.2f}x / {two_thread_gain():.2f}x as fast as "
+                      "on 1 before / after the pairs (2.00: the host gives both cores)")
+                use_cores(threads)
             if decodes:
                 ratios = [t / d for t, d in zip(tracks, decodes)]
                 print(f"  default against decoding, {len(ratios)} alternating pairs: ratios "
