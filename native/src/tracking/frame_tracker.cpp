@@ -17,11 +17,14 @@ void check_frame(const FrameProvider& frames, int index, const std::string& what
                      std::to_string(frames.frame_count() - 1));
 }
 
+// +1 for a contour tracked forward, -1 backward.
+int direction(const ContourTrack& c) { return c.end >= c.start ? 1 : -1; }
+
 void check_contour(const FrameProvider& frames, const ContourTrack& c, const std::string& prefix) {
   check_frame(frames, c.start, prefix + "start");
   check_frame(frames, c.end, prefix + "end");
   validate_contour(c.points, c.closed, (prefix + "contour").c_str());
-  const int dir = c.end >= c.start ? 1 : -1;
+  const int dir = direction(c);
   for (const auto& [frame, key] : c.keys) {
     check_frame(frames, frame, prefix + "key");
     if ((frame - c.start) * dir < 0 || (frame - c.end) * dir > 0)
@@ -37,19 +40,11 @@ void check_contour(const FrameProvider& frames, const ContourTrack& c, const std
 
 // A leg's results by frame, filled as its sweep passes.
 struct LegResults {
-  size_t contour;
-  int first, dir;
+  int first = 0;
   std::vector<TrackedFrame> frames;  // index |frame - first|; entry 0 unused
   int reached = 0;                   // frames after `first` tracked so far
   TrackedFrame& at(int frame) { return frames[static_cast<size_t>(std::abs(frame - first))]; }
 };
-
-// Frames each contour is tracked through, both passes: the progress's total.
-long contour_frames(const std::vector<Leg>& legs) {
-  long total = 0;
-  for (const Leg& leg : legs) total += std::abs(leg.last - leg.first);
-  return total;
-}
 
 // Tracks the legs through their frames, counting each leg's frame into `done` and asking `progress` after
 // every frame. Returns false when progress said stop (the legs' results so far are kept).
@@ -129,7 +124,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> back, ahead;
   for (size_t k = 0; k < n; ++k) {
     const ContourTrack& c = contours[k];
-    const int dir = c.end >= c.start ? 1 : -1;
+    const int dir = direction(c);
     anchors[k] = {{c.start, c.points}};
     for (const auto& [frame, key] : c.keys)
       if (frame != c.start) anchors[k].emplace(frame, key);
@@ -137,14 +132,15 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     if (dir < 0) std::reverse(anchor_frames[k].begin(), anchor_frames[k].end());
     if (anchor_frames[k].size() > 1) {
       const int last_key = anchor_frames[k].back();
-      backward[k] = {k, last_key, -dir, {}};
+      backward[k].first = last_key;
       back[-dir].first.push_back({last_key, c.start, anchors[k], c.closed, c.settings, {}});
       back[-dir].second.push_back(&backward[k]);
     }
   }
   // The total is known before the legs forward are made: they run from every contour's start to its end.
   long total = 0, done = 0;
-  for (const auto& entry : back) total += contour_frames(entry.second.first);
+  for (const auto& entry : back)
+    for (const Leg& leg : entry.second.first) total += std::abs(leg.last - leg.first);
   for (const ContourTrack& c : contours) total += std::abs(c.end - c.start);
   bool going = true;
   for (auto& [dir, sweep] : back)
@@ -152,7 +148,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
 
   for (size_t k = 0; k < n && going; ++k) {  // (stopped while tracking back: not every leg back has results)
     const ContourTrack& c = contours[k];
-    const int dir = c.end >= c.start ? 1 : -1;
+    const int dir = direction(c);
     std::map<int, StepGuide> guides;
     const std::vector<int>& keys = anchor_frames[k];
     // A pull of 1 / (frames left to the later key + 1) at each step: compounded, the later key's share grows
@@ -160,7 +156,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     for (size_t j = 0; j + 1 < keys.size(); ++j)
       for (int f = keys[j] + dir; f != keys[j + 1]; f += dir)
         guides[f] = {std::move(backward[k].at(f).points), 1.0 / (std::abs(keys[j + 1] - f) + 1)};
-    forward[k] = {k, c.start, dir, {}};
+    forward[k].first = c.start;
     ahead[dir].first.push_back({c.start, c.end, anchors[k], c.closed, c.settings, std::move(guides)});
     ahead[dir].second.push_back(&forward[k]);
   }
@@ -171,7 +167,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   const cv::Size size = frames.frame_size();
   for (size_t k = 0; k < n; ++k) {
     const ContourTrack& c = contours[k];
-    const int dir = c.end >= c.start ? 1 : -1;
+    const int dir = direction(c);
     out[k].push_back({c.start, c.points, 1.0, outside_image(c.points, size)});
     // Stopped early: the frames the leg forward reached.
     for (int f = c.start + dir, n_done = 0; n_done < forward[k].reached; f += dir, ++n_done)
