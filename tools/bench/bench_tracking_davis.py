@@ -27,6 +27,10 @@ partly out of frame at times); `shrink` scales every frame to 60 % about its cen
 repeating the frame's border pixels (the subject 0.6x smaller in pixels).
 Frames are rewritten as JPEG (quality 95).
 
+--drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
+outline: K points evenly along the outline, each moved along its normal by a random amount within +-PX px
+(seeded), resampled to the protocol's point count. Keys are the protocol's.
+
 --keys-from-masks (a diagnostic, not the protocol): each assisted segment starts from the key frame's mask
 outline (as frame 0's) instead of the protocol's snapped points, to measure how much of the assisted score
 the keys themselves cost.
@@ -178,15 +182,29 @@ def make_settings(cmocap, overrides):
     return settings
 
 
-def cmocap_tracker(cmocap, settings, confidences, key_outlines=None):
+def drawn_contour(cmocap, points, clicks, px, seed=1):
+    """`points` (closed) as an artist clicks them: `clicks` points evenly along them, each moved along its
+    normal by a uniform random amount within +-px, resampled back to as many points as given."""
+    import numpy as np
+    exact = cmocap.resample_contour(np.asarray(points, np.float64), clicks, closed=True)
+    tangent = np.roll(exact, -1, 0) - np.roll(exact, 1, 0)
+    normal = np.stack([tangent[:, 1], -tangent[:, 0]], 1) / np.linalg.norm(tangent, axis=1, keepdims=True)
+    moved = exact + np.random.default_rng(seed).uniform(-px, px, clicks)[:, None] * normal
+    return cmocap.resample_contour(moved, len(points), closed=True).astype(np.float32)
+
+
+def cmocap_tracker(cmocap, settings, confidences, key_outlines=None, drawn=None):
     """The protocol's track_segment for cmocap; with key_outlines(frame, n), a segment starting at a later
-    frame starts from the n points it returns (that frame's mask outline) instead of the given points."""
+    frame starts from the n points it returns (that frame's mask outline) instead of the given points; with
+    drawn = (clicks, px), frame 0's points are replaced by drawn_contour's."""
     import cv2
     cache = {}
 
     def track_segment(frame_paths, start, end, points):
         if key_outlines is not None and start > 0:
             points = key_outlines(start, len(points))
+        if drawn is not None and start == 0:
+            points = drawn_contour(cmocap, points, *drawn)
         key = tuple(frame_paths)
         if key not in cache:
             cache.clear()
@@ -212,6 +230,7 @@ def main():
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    ap.add_argument("--drawn-start", metavar="K:PX", help="frame 0's contour clicked at K points, each off by up to PX px")
     ap.add_argument("--keys-from-masks", action="store_true",
                     help="diagnostic: start assisted segments from the key's mask outline, not the snapped points")
     args = ap.parse_args()
@@ -244,7 +263,8 @@ def main():
     for name in trackers:
         for keys in (0, 10):
             c = {}
-            fn = cmocap_tracker(cmocap, settings, c, key_outlines) if name == "cmocap" else trackers[name]
+            drawn = (int(args.drawn_start.split(":")[0]), float(args.drawn_start.split(":")[1])) if args.drawn_start else None
+            fn = cmocap_tracker(cmocap, settings, c, key_outlines, drawn) if name == "cmocap" else trackers[name]
             t0 = time.perf_counter()
             r = cp.run(fn, args.sequence, key_every=keys)
             r["seconds"] = time.perf_counter() - t0

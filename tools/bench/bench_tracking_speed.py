@@ -12,7 +12,7 @@ the slow reference of one track_contour call per contour. The row "default, LK 2
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
 tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
-bench_tracking_davis.py). Then the defaults and decoding alternate --pairs times (each ratio from two runs a
+bench_tracking_davis.py). Then decoding and the defaults (the ten outlines, and the outline with nine open pieces) alternate --pairs times (each ratio from two runs a
 second apart; the median is the figure to quote on a shared machine, where single runs move by 20-40 %), with a
 check of how much of its second core the host gives before and after them.
 
@@ -178,12 +178,13 @@ def main():
                   f"ratio to decoding {t / decode:5.2f}")
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
-            decodes, tracks = [], []
+            decodes, tracks, mixed_tracks = [], [], []
             gain_before = two_thread_gain() if threads == 2 and args.pairs else None
             use_cores(threads)
             for _ in range(args.pairs):
                 decodes.append(decode_seconds_per_frame(clip)[0])
                 tracks.append(track_seconds_per_frame(provider, starts, default, args.frames))
+                mixed_tracks.append(track_seconds_per_frame(provider, mixed, default, args.frames))
             if gain_before is not None:
                 print(f"  host check: a blur on 2 threads runs {gain_before:.2f}x / {two_thread_gain():.2f}x as fast as "
                       "on 1 before / after the pairs (2.00: the host gives both cores)")
@@ -194,6 +195,10 @@ def main():
                       f"{' '.join(f'{r:.2f}' for r in ratios)}, median {statistics.median(ratios):.2f} "
                       f"(median ms/frame: decode {1e3 * statistics.median(decodes):.1f}, "
                       f"track {1e3 * statistics.median(tracks):.1f})")
+                mixed_ratios = [t / d for t, d in zip(mixed_tracks, decodes)]
+                print(f"  1 outline + 9 open against the same decoding: ratios "
+                      f"{' '.join(f'{r:.2f}' for r in mixed_ratios)}, median {statistics.median(mixed_ratios):.2f} "
+                      f"(median track {1e3 * statistics.median(mixed_tracks):.1f} ms/frame)")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)
