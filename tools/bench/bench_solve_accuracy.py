@@ -134,7 +134,8 @@ def synthetic_motion(rig, frames, kind, seed):
     return rot, trans
 
 
-def bvh_motion(rig, frames, step=4):
+def bvh_motion(frames, step=4, first=0):
+    """The CMU recording's frames first, first + step, ... posed on the human rig: (rotations, translations)."""
     sys.path.insert(0, str(ROOT / "addon"))
     from contour_mocap.core import bvh, rig_file
     path = SHARED / "data" / "cmu-mocap" / "131_02.bvh"
@@ -142,7 +143,7 @@ def bvh_motion(rig, frames, step=4):
     human = rig_file.load_rig(str(ROOT / "rigs" / "human.json"))
     rot, trans = [], []
     for f in range(frames):
-        r, tr = bvh.frame_pose(motion, human, f * step)
+        r, tr = bvh.frame_pose(motion, human, first + f * step)
         rot.append(r)
         trans.append(tr)
     return np.array(rot), np.array(trans)
@@ -446,7 +447,7 @@ def main():
         pass
     elif (SHARED / "data" / "cmu-mocap" / "131_02.bvh").exists():
         human = cm.Rig.load(str(ROOT / "rigs" / "human.json"))
-        rot, trans = bvh_motion(human, args.frames * 2)
+        rot, trans = bvh_motion(args.frames * 2)
         side = np.array([0.6, -0.8, 0.15]) / np.linalg.norm([0.6, -0.8, 0.15])
         cases.append(("human CMU 131_02 (30 fps)", human, rot, trans, HUMAN_CONTOURS, side, 7.0))
         # Where the recording breaks the human rig's limits, the same motion projected onto the limits shows the

@@ -256,6 +256,13 @@ def main():
 
         def key_outlines(frame, n):
             return cp.initial_contour(masks[frame], n)
+    drawn = None
+    if args.drawn_start:
+        try:
+            clicks, px = args.drawn_start.split(":")
+            drawn = (int(clicks), float(px))
+        except ValueError:
+            ap.error(f"--drawn-start wants K:PX (e.g. 20:8), got {args.drawn_start!r}")
     trackers = {"cmocap": None}
     if not args.no_baselines:
         trackers.update({"copy": cp._baseline("copy"), "lk": cp._baseline("lk")})
@@ -263,7 +270,6 @@ def main():
     for name in trackers:
         for keys in (0, 10):
             c = {}
-            drawn = (int(args.drawn_start.split(":")[0]), float(args.drawn_start.split(":")[1])) if args.drawn_start else None
             fn = cmocap_tracker(cmocap, settings, c, key_outlines, drawn) if name == "cmocap" else trackers[name]
             t0 = time.perf_counter()
             r = cp.run(fn, args.sequence, key_every=keys)

@@ -12,9 +12,10 @@ the slow reference of one track_contour call per contour. The row "default, LK 2
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
 tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
-bench_tracking_davis.py). Then decoding and the defaults (the ten outlines, and the outline with nine open pieces) alternate --pairs times (each ratio from two runs a
-second apart; the median is the figure to quote on a shared machine, where single runs move by 20-40 %), with a
-check of how much of its second core the host gives before and after them.
+bench_tracking_davis.py). Then decoding and the defaults (the ten outlines, then the outline with nine open
+pieces) alternate --pairs times (each ratio from two runs a second apart; the median is the figure to quote on
+a shared machine, where single runs move by 20-40 %), with a check of how much of its second core the host
+gives before and after them.
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """

@@ -5,7 +5,7 @@ checking the tracker on subjects this project has no real footage of: a person, 
     /usr/bin/python3 tools/bench/make_rendered_sequence.py SUBJECT OUT_DIR [--frames 50] [--blender blender]
     SUBJECT: walk   -- the human rig walking as in the CMU recording 131_02 (its frames 700..994, 20 fps)
              dance  -- the human rig with every joint swinging within its limits (bench_solve_accuracy's
-                       synthetic motion, period 24 frames), walking sideways
+                       synthetic motion, period 24 frames), travelling 0.05 m per frame
              horse  -- the horse rig the same way (legs swinging 0.45 of their range, 0.05 m per frame)
 
 The skinned rig is rendered by Blender (render_sequence_blender.py, Workbench, transparent film) and laid
@@ -26,16 +26,7 @@ import numpy as np
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(HERE))
-from bench_solve_accuracy import SHARED, synthetic_motion  # noqa: E402
-
-
-def walk_motion(frames, first=700, step=6):
-    sys.path.insert(0, str(ROOT / "addon"))
-    from contour_mocap.core import bvh, rig_file
-    motion = bvh.load_bvh(str(SHARED / "data" / "cmu-mocap" / "131_02.bvh"))
-    human = rig_file.load_rig(str(ROOT / "rigs" / "human.json"))
-    poses = [bvh.frame_pose(motion, human, first + k * step) for k in range(frames)]
-    return np.array([r for r, _ in poses]), np.array([t for _, t in poses])
+from bench_solve_accuracy import SHARED, bvh_motion, synthetic_motion  # noqa: E402
 
 
 def swinging_motion(rig_name, frames):
@@ -87,7 +78,7 @@ def main():
     args = ap.parse_args()
     size = tuple(int(v) for v in args.size.split("x"))
     if args.subject == "walk":
-        rotations, translation = walk_motion(args.frames)
+        rotations, translation = bvh_motion(args.frames, step=6, first=700)
     else:
         rotations, translation = swinging_motion("human" if args.subject == "dance" else "horse", args.frames)
     rig = "horse" if args.subject == "horse" else "human"
