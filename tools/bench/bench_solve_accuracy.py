@@ -136,7 +136,7 @@ def synthetic_motion(rig, frames, kind, seed):
 
 def bvh_motion(frames, step=4, first=0):
     """The CMU recording's frames first, first + step, ... posed on the human rig: (rotations, translations)."""
-    sys.path.insert(0, str(ROOT / "addon"))
+    sys.path.append(str(ROOT / "addon"))  # after a build/addon already on the path
     from contour_mocap.core import bvh, rig_file
     path = SHARED / "data" / "cmu-mocap" / "131_02.bvh"
     motion = bvh.load_bvh(str(path))

@@ -220,6 +220,8 @@ def cmocap_tracker(cmocap, settings, confidences, key_outlines=None, drawn=None)
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sequence", default=str(SHARED / "data" / "davis" / "horsejump-high"))
+    ap.add_argument("--rendered", choices=["walk", "dance", "horse"],
+                    help="a rendered subject instead of --sequence (make_rendered_sequence.py; rendered once)")
     ap.add_argument("--plot", default=str(ROOT / "docs" / "images" / "tracking_davis_f.png"))
     ap.add_argument("--json", help="write the full results here")
     ap.add_argument("--no-baselines", action="store_true")
@@ -238,6 +240,9 @@ def main():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
         return 0
     workdir = tempfile.TemporaryDirectory()
+    if args.rendered:
+        from make_rendered_sequence import rendered_sequence
+        args.sequence = rendered_sequence(args.rendered)
     if args.variant:
         args.sequence = variant_sequence(args.sequence, args.variant, workdir.name)
     if args.size:

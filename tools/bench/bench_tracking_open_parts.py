@@ -8,6 +8,7 @@ frame the share of points within the protocol's tolerance (ceil(0.008 x diagonal
 their mean distance to it, with the closed whole outline's points (same protocol, 200 points) for comparison.
 
     /usr/bin/python3 tools/bench/bench_tracking_open_parts.py [--pieces 10] [--points 50] [--set name=value ...]
+        [--sequence DIR | --rendered walk|dance|horse]
 
 Skips (exit 0) when ../shared is absent.
 """
@@ -41,6 +42,8 @@ def scores(cv2, np, masks, tracked, tol):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sequence", default=str(davis.SHARED / "data" / "davis" / "horsejump-high"))
+    ap.add_argument("--rendered", choices=["walk", "dance", "horse"],
+                    help="a rendered subject instead of --sequence (make_rendered_sequence.py; rendered once)")
     ap.add_argument("--pieces", type=int, default=10)
     ap.add_argument("--points", type=int, default=50)
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
@@ -48,6 +51,9 @@ def main():
     if not (davis.SHARED / "eval" / "contour_protocol.py").exists():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
         return 0
+    if args.rendered:
+        from make_rendered_sequence import rendered_sequence
+        args.sequence = rendered_sequence(args.rendered)
     sys.path.insert(0, str(davis.SHARED / "eval"))
     import contour_protocol as cp
     import cv2

@@ -3,6 +3,8 @@
 checking the tracker on subjects this project has no real footage of: a person, and a horse swinging its legs.
 
     /usr/bin/python3 tools/bench/make_rendered_sequence.py SUBJECT OUT_DIR [--frames 50] [--blender blender]
+    (or bench_tracking_davis.py / bench_tracking_open_parts.py --rendered SUBJECT, which render into
+    /tmp/cmocap-bench/rendered/SUBJECT once and reuse it)
     SUBJECT: walk   -- the human rig walking as in the CMU recording 131_02 (its frames 700..994, 20 fps)
              dance  -- the human rig with every joint swinging within its limits (bench_solve_accuracy's
                        synthetic motion, period 24 frames), travelling 0.05 m per frame
@@ -68,28 +70,48 @@ def composite(render_dir, out, size):
         cv2.imwrite(str(out / "masks" / f"{k:05d}.png"), ((rgba[:, :, 3] > 127) * 255).astype(np.uint8))
 
 
+SUBJECTS = ("walk", "dance", "horse")
+CACHE = pathlib.Path("/tmp/cmocap-bench/rendered")
+
+
+def make_sequence(subject, out, frames=50, size=(854, 480), blender="blender"):
+    """Renders SUBJECT into out/frames and out/masks (about a minute)."""
+    if subject == "walk":
+        rotations, translation = bvh_motion(frames, step=6, first=700)
+    else:
+        rotations, translation = swinging_motion("human" if subject == "dance" else "horse", frames)
+    rig = "horse" if subject == "horse" else "human"
+    with tempfile.TemporaryDirectory() as tmp:
+        motion = pathlib.Path(tmp) / "motion.npz"
+        np.savez(motion, rotations=rotations, translation=translation)
+        done = subprocess.run([blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
+                               str(HERE / "render_sequence_blender.py"), "--", str(pathlib.Path(tmp) / "render"),
+                               "--motion", str(motion), "--rig", rig, "--size", f"{size[0]}x{size[1]}"],
+                              capture_output=True, text=True)
+        if done.returncode != 0:  # Blender's output only when it failed (it prints GPU notices on success too)
+            sys.exit(f"rendering {subject} failed:\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}")
+        composite(pathlib.Path(tmp) / "render", pathlib.Path(out), size)
+
+
+def rendered_sequence(subject):
+    """The default-size sequence of SUBJECT in CACHE, rendered first if it is not there (for the benches'
+    --rendered option)."""
+    out = CACHE / subject
+    if len(list((out / "masks").glob("*.png"))) < 50:
+        print(f"rendering {subject} into {out} (about a minute) ...", flush=True)
+        make_sequence(subject, out)
+    return str(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("subject", choices=["walk", "dance", "horse"])
+    ap.add_argument("subject", choices=SUBJECTS)
     ap.add_argument("out")
     ap.add_argument("--frames", type=int, default=50)
     ap.add_argument("--size", default="854x480")
     ap.add_argument("--blender", default="blender")
     args = ap.parse_args()
-    size = tuple(int(v) for v in args.size.split("x"))
-    if args.subject == "walk":
-        rotations, translation = bvh_motion(args.frames, step=6, first=700)
-    else:
-        rotations, translation = swinging_motion("human" if args.subject == "dance" else "horse", args.frames)
-    rig = "horse" if args.subject == "horse" else "human"
-    with tempfile.TemporaryDirectory() as tmp:
-        motion = pathlib.Path(tmp) / "motion.npz"
-        np.savez(motion, rotations=rotations, translation=translation)
-        subprocess.run([args.blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
-                        str(HERE / "render_sequence_blender.py"), "--", str(pathlib.Path(tmp) / "render"),
-                        "--motion", str(motion), "--rig", rig, "--size", args.size],
-                       check=True, stdout=subprocess.DEVNULL)
-        composite(pathlib.Path(tmp) / "render", pathlib.Path(args.out), size)
+    make_sequence(args.subject, args.out, args.frames, tuple(int(v) for v in args.size.split("x")), args.blender)
     print(f"wrote {args.frames} frames and masks to {args.out}")
 
 
