@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink] [--occluder-width SHARE]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey] [--occluder-width SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
@@ -24,7 +24,8 @@ bar --occluder-width of the image width wide (default 0.05) crossing from left t
 of the clip, removed from the masks where it hides the object (a tree or pole between camera and animal);
 `zoom` magnifies the middle 70 % of every frame back to the frame's size (the subject 1.43x larger in pixels,
 partly out of frame at times); `shrink` scales every frame to 60 % about its centre and fills the rest by
-repeating the frame's border pixels (the subject 0.6x smaller in pixels).
+repeating the frame's border pixels (the subject 0.6x smaller in pixels); `grey` makes every frame grey
+(three equal channels: black-and-white footage).
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -160,6 +161,8 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
                                        cv2.BORDER_REPLICATE)
             mask = cv2.copyMakeBorder(cv2.resize(mask, (sw, sh), interpolation=cv2.INTER_NEAREST), *pads,
                                       cv2.BORDER_CONSTANT, value=0)
+        elif kind == "grey":  # black-and-white footage: three equal channels
+            image = cv2.cvtColor(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), cv2.COLOR_GRAY2BGR)
         cv2.imwrite(str(out / "frames" / f.name), image, [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / m.name), mask)
     return str(out)
@@ -227,7 +230,7 @@ def main():
     ap.add_argument("--no-baselines", action="store_true")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink"],
+    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey"],
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
