@@ -236,3 +236,17 @@ TEST(BoundarySearch, KeepsAThinPartWhoseFarSideLooksLikeTheSurroundings) {
   s.search_depth = 0.0;
   EXPECT_LT(lowest(cmocap::search_boundary(scene.image, scene.outline, model, s).points), leg_end - 18.0);
 }
+
+TEST(BoundarySearch, APredictionJustOffTheFrameKeepsTheFirstPassWhenTheShorterPassesCannotSearch) {
+  // The disc's right edge 12 px left of the frame: the first pass (+-15 px) reads the frame's first columns,
+  // the refine passes (+-5 px) would read none. Their failure leaves the first pass's result, not a failed
+  // search (which would drop the refinement altogether).
+  const cv::Mat image = disc_image();
+  cmocap::TrackSettings s;
+  const cmocap::ColourModel model = cmocap::learn_boundary_colours(image, ellipse(kCentre, kRadius, kRadius, 60), s);
+  const Points predicted = ellipse({-32.0, 110.0}, 20.0, 20.0, 40);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(image, predicted, model, s);
+  EXPECT_TRUE(r.ok);
+  ASSERT_EQ(r.points.size(), predicted.size());
+  for (const auto& p : r.points) EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+}

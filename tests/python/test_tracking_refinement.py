@@ -45,3 +45,13 @@ def test_boundary_search_recovers_a_bad_prediction():
     s.segment = False  # without it the contour stays behind
     stuck, _, _ = cmocap.track_contour(square_scene(), 0, square_points(0, n=24), 3, settings=s)
     assert distance_to_square(stuck[3], 3).max() > 2.5
+
+
+@pytest.mark.parametrize("graph_cut", [False, True])
+def test_a_well_tracked_square_is_confident_with_either_refinement(graph_cut):
+    # GrabCut learns no colour table, so the colour fit (half of a closed contour's confidence with the
+    # boundary search) is left out there instead of counting as 0.
+    s = subpixel_settings()
+    s.graph_cut = graph_cut
+    _, confidence, _ = cmocap.track_contour(square_scene(), 0, square_points(0, n=24), 5, settings=s)
+    assert confidence[1:].min() > 0.6, confidence

@@ -131,7 +131,7 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 
 namespace {
 
-// One search of +-range_px along the normals of `predicted` with the colour model `model`.
+// One search of +-range_px along the normals of `predicted` with the log-ratio table `colours`.
 BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
                            const TrackSettings& s, double range_px, double gain) {
   BoundarySearch out;
@@ -263,9 +263,13 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range, gain);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
+  // A pass that cannot search (its narrower box off the frame) leaves what the passes before found.
   BoundarySearch out = first;
-  for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, colours, s, s.search_refine_range, gain);
+  for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass) {
+    BoundarySearch next = search_once(bgr, out.points, colours, s, s.search_refine_range, gain);
+    if (!next.ok) break;
+    out = std::move(next);
+  }
   return out;
 }
 

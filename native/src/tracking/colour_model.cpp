@@ -102,7 +102,7 @@ ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside
 
 namespace {
 
-// The log ratio of every histogram cell, and the cell of a BGR colour.
+// The log ratio of every histogram cell.
 std::vector<float> ratio_table(const ColourModel& model) {
   std::vector<float> table(static_cast<size_t>(kBins * kBins * kBins));
   const float* in = model.inside.ptr<float>();

@@ -94,7 +94,8 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   if (s.snake) guess = relax_snake(guess, closed, edges, snake, run.snake);
   // By the key's colours, where the contour ended up: one that took in an occluder or lost a part has
   // surroundings' colours inside or object colours outside there.
-  if (closed && s.segment) fit = colour_fit(to.bgr(), guess, *object_ratio);
+  const bool has_colours = closed && s.segment && !object_ratio->empty();  // not with GrabCut (graph_cut)
+  if (has_colours) fit = colour_fit(to.bgr(), guess, *object_ratio);
 
   TrackedFrame out;
   out.frame = to.index();
@@ -106,7 +107,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     if (!s.predict_motion) c = support;
     // The colours across the contour flag most of the frames where it went wrong (docs/benchmarks.md,
     // "Confidence").
-    if (s.segment) c = 0.5 * c + 0.5 * fit;
+    if (has_colours) c = 0.5 * c + 0.5 * fit;
   } else {
     // Edges and static background corners stay strong where an open contour slipped onto another edge; the
     // colours either side do not (docs/benchmarks.md, open contours over parts).

@@ -20,11 +20,19 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// A homography that keeps the contour's area within a factor of 2 and does not flip it.
-bool plausible(const cv::Mat& h) {
+// A homography that keeps the contour's area within a factor of 2, does not flip it, and keeps its
+// perspective divisor within [0.5, 2] over the box lo..hi it moves (near 0 it would throw points far off,
+// or through infinity).
+bool plausible(const cv::Mat& h, glm::dvec2 lo, glm::dvec2 hi) {
   if (h.empty()) return false;
   const double det = h.at<double>(0, 0) * h.at<double>(1, 1) - h.at<double>(0, 1) * h.at<double>(1, 0);
-  return det > 0.5 && det < 2.0 && std::abs(h.at<double>(2, 0)) < 1e-3 && std::abs(h.at<double>(2, 1)) < 1e-3;
+  if (!(det > 0.5 && det < 2.0 && std::abs(h.at<double>(2, 0)) < 1e-3 && std::abs(h.at<double>(2, 1)) < 1e-3)) return false;
+  for (double x : {lo.x, hi.x})
+    for (double y : {lo.y, hi.y}) {
+      const double w = h.at<double>(2, 0) * x + h.at<double>(2, 1) * y + h.at<double>(2, 2);
+      if (!(w >= 0.5 && w <= 2.0)) return false;
+    }
+  return true;
 }
 
 glm::dvec2 apply(const cv::Mat& h, glm::dvec2 p) {
@@ -83,31 +91,29 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   MotionEstimate est;
   est.points = points;
   const std::vector<cv::Point2f> corners = chosen ? *chosen : motion_corners(from, points, closed, s);
-  est.corners = static_cast<int>(corners.size());
   if (corners.empty()) return est;
   // Forward and back with LK; corners another contour already tracked between these frames are reused.
   const std::vector<CornerFlow> flows = track_corners(from, to, corners, s);
 
   std::vector<cv::Point2f> src, dst;
-  std::vector<double> fb;
   for (size_t k = 0; k < corners.size(); ++k) {
     if (!flows[k].ok) continue;
     const double e = std::hypot(flows[k].backward.x - corners[k].x, flows[k].backward.y - corners[k].y);
     if (e > s.fb_threshold) continue;
     src.push_back(corners[k]);
     dst.push_back(flows[k].forward);
-    fb.push_back(e);
   }
   est.tracked = static_cast<int>(src.size());
-  est.fb_median = median(fb);
   if (src.empty()) return est;
 
+  glm::dvec2 lo = points[0], hi = points[0];
+  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   // Global motion: homography when there are enough corners, else a similarity, else a translation.
   cv::Mat h;
   std::vector<uchar> inlier;
   if (src.size() >= 12) {
     h = cv::findHomography(src, dst, cv::RHO, s.ransac_threshold, inlier, 2000, 0.995);
-    if (!plausible(h)) h.release();
+    if (!plausible(h, lo, hi)) h.release();
   }
   if (h.empty() && src.size() >= 3) {
     const cv::Mat a = cv::estimateAffinePartial2D(src, dst, inlier, cv::RANSAC, s.ransac_threshold);
@@ -131,8 +137,6 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   std::vector<glm::dvec2> residual(src.size());
   for (size_t k = 0; k < src.size(); ++k)
     residual[k] = glm::dvec2(dst[k].x, dst[k].y) - apply(h, glm::dvec2(src[k].x, src[k].y));
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const double radius = s.local_radius * glm::length(hi - lo);
   const double inv2s2 = radius > 0.0 ? 1.0 / (2.0 * radius * radius) : 0.0;
   for (size_t i = 0; i < points.size(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
 // The labels (offsets along the normals) the boundary search gives a closed contour's points: the chain of
-// labels with the least unary cost plus smoothness * (la - lb)^2 between neighbours, solved exactly.
+// labels with the least unary cost plus smoothness * (la - lb)^2 between neighbours (an open chain exactly,
+// the closing pair as described below).
 
 #include <opencv2/core/mat.hpp>
 #include <vector>

@@ -20,7 +20,7 @@ struct ContourRun {
   TrackSettings settings;
   Points current;  // the contour at the run's current frame
   Points before;   // at the frame before it in the tracking direction, or empty
-  AppearanceModel model;  // the inside's colours, learned where the run was (re)started
+  AppearanceModel model;  // the object's (and surroundings') colours, learned where the run was (re)started
   SideColours sides;      // open contours: the colours either side, learned there too
   SnakeSystem snake;      // made once for the contour's size
   Points whole;           // closed contours: the contour when its region was last this large, moved on by the global motion since

@@ -14,10 +14,8 @@ namespace cmocap {
 
 struct MotionEstimate {
   Points points;            // the predicted contour in the new frame
-  int corners = 0;          // corners found near the contour
   int tracked = 0;          // corners passing the forward-backward check
   int inliers = 0;          // of those, inliers of the global motion
-  double fb_median = 0.0;   // median forward-backward error of the tracked corners, px
   cv::Mat global;           // the global motion fitted (3x3 CV_64F homography), empty when none was
 };
 

@@ -1,7 +1,8 @@
 #pragma once
-// Refining a predicted closed contour onto the object boundary by appearance: GrabCut (colour models of
-// inside and outside with a graph cut) in a band around the prediction, then the points are put onto the
-// segmented boundary in order.
+// Refining a predicted closed contour onto the object boundary by appearance: by default the boundary search
+// along the normals (boundary_search.hpp); with settings.graph_cut, GrabCut (colour models of inside and
+// outside with a graph cut) in a band around the prediction, the points then put onto the segmented boundary
+// in order.
 
 #include <opencv2/core/mat.hpp>
 
@@ -13,7 +14,9 @@ namespace cmocap {
 
 struct Refinement {
   Points points;           // the refined contour (the prediction when ok is false)
-  double agreement = 0.0;  // intersection over union of the predicted and the segmented region, [0, 1]
+  // [0, 1]: the boundary search's share of points where the colours change across the found boundary;
+  // GrabCut's intersection over union of the predicted and the segmented region.
+  double agreement = 0.0;
   bool ok = false;         // false when the region was too small or the segmentation found nothing
 };
 

@@ -69,14 +69,15 @@ struct TrackSettings {
   // global fit) of corners within about local_radius of it. The radius is a fraction of the contour's
   // bounding-box diagonal, dimensionless (parts scale with the animal); 0 turns it off.
   double local_radius = 0.2;
-  // Closed contours: refine onto the object boundary by GrabCut segmentation in a band of +-segment_band px
-  // around the predicted contour (object colours learned at the start/key frame and kept, background colours
-  // learned in each frame), then assign points to the new boundary in order (dynamic programming) so that
-  // they keep their spacing and do not bunch up. grabcut_iterations only matters without a learned model.
+  // Closed contours: refine onto the object boundary by appearance (object colours learned at the start/key
+  // frame and kept, the surroundings' learned again in each frame), the way graph_cut below chooses.
   bool segment = true;
   // How closed contours are refined when segment is on. false (default): boundary search along the normals
   // (object/surroundings colour histograms plus edges, dynamic programming along the contour; a few ms per
-  // contour, measured better on DAVIS forwards, backwards and subsampled); true: GrabCut as described above.
+  // contour, measured better on DAVIS forwards, backwards and subsampled); true: GrabCut in a band of
+  // +-segment_band px around the prediction, then the points assigned to the segmented boundary in order
+  // (dynamic programming) so that they keep their spacing (grabcut_iterations only matters without a
+  // learned model).
   bool graph_cut = false;
   // Boundary search: each point looks up to +-search_range px along its normal, px.
   double search_range = 15.0;
@@ -104,7 +105,7 @@ struct TrackSettings {
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
   double background_update = 0.5;
-  // At a start or key frame, the contour's region grows into neighbouring pixels whose colour is much more
+  // With the boundary search (graph_cut off): at a start or key frame, the contour's region grows into neighbouring pixels whose colour is much more
   // the object's than the surroundings' (log ratio below -grow_threshold, nats), up to grow_reach (fraction
   // of the contour's bounding-box diagonal, dimensionless) beyond it: parts a key left out (a leg lost
   // before it) are tracked again. Only when that adds at least grow_min_area of the enclosed area
@@ -143,8 +144,8 @@ struct TrackSettings {
   // Corrections by the segmentation smaller than this are ignored and larger ones shortened by it, px:
   // the segmented boundary is only pixel-accurate, the motion prediction can be better.
   double segment_tolerance = 0.0;
-  // Segmentations overlapping the prediction less than this (intersection over union) are rejected and the
-  // prediction kept, dimensionless in [0, 1].
+  // GrabCut (graph_cut): segmentations overlapping the prediction less than this (intersection over union)
+  // are rejected and the prediction kept, dimensionless in [0, 1].
   double min_agreement = 0.5;
   // Refine with the snake afterwards (or alone when segment is off or the contour is open).
   bool snake = true;
