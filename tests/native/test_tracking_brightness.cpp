@@ -109,6 +109,18 @@ TEST(Brightness, FramesWithNothingUsableAreTakenAsEquallyBright) {
   EXPECT_EQ(cmocap::coarse_grey(grey_of(black)).cols, cmocap::kCoarseSide);
 }
 
+TEST(Brightness, NearSaturatedPixelsAreMarkedInFramesTooSmallToShrink) {
+  // At most kCoarseSide px: kept as they are, but maybe-clipped pixels (>= 250) become 255 all the same.
+  cv::Mat small(90, 120, CV_8U, cv::Scalar(100));
+  small.at<uchar>(10, 20) = 252;
+  small.at<uchar>(30, 40) = 249;
+  const cv::Mat coarse = cmocap::coarse_grey(small);
+  ASSERT_EQ(coarse.size(), small.size());
+  EXPECT_EQ(coarse.at<uchar>(10, 20), 255);
+  EXPECT_EQ(coarse.at<uchar>(30, 40), 249);
+  EXPECT_EQ(coarse.at<uchar>(0, 0), 100);
+}
+
 TEST(Brightness, BadInputIsRejected) {
   const cv::Mat image = tracking_scenes::texture(kSize, {90, 110, 130}, 60.0, 5);
   EXPECT_THROW(cmocap::estimate_gain(image, grey_of(image)), cmocap::InvalidArgument);

@@ -106,6 +106,7 @@ void limit_to_region(cv::Mat& q, const cv::Mat& map_x, const cv::Mat& map_y, con
 }  // namespace
 
 Points untangle_contour(const Points& points, double spacing_weight, double even_spacing) {
+  if (points.size() < 3) return points;
   // The contour's own box, not clipped to any image: points off the frame keep their place.
   glm::dvec2 lo = points[0], hi = points[0];
   for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);

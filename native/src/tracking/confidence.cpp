@@ -6,6 +6,7 @@
 namespace cmocap {
 
 double edge_support(const TiledMap& edges, const Points& points) {
+  if (points.empty()) return 0.0;
   double sum = 0.0;
   for (const auto& p : points) {
     const long x = std::lround(p.x), y = std::lround(p.y);

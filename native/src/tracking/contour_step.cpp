@@ -89,9 +89,9 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   }
 
   // 3. The snake, on the frame's shared edge map.
-  const SnakeSettings& snake = s.snake_settings;
-  const TiledMap& edges = to.edge_map(snake.edge_sigma, snake.edge_contrast);
-  if (s.snake) guess = relax_snake(guess, closed, edges, snake, run.snake);
+  const SnakeSettings& snake_settings = s.snake_settings;
+  const TiledMap& edges = to.edge_map(snake_settings.edge_sigma, snake_settings.edge_contrast);
+  if (s.snake) guess = relax_snake(guess, closed, edges, snake_settings, run.snake);
   // By the key's colours, where the contour ended up: one that took in an occluder or lost a part has
   // surroundings' colours inside or object colours outside there.
   const bool has_colours = closed && s.segment && !object_ratio->empty();  // not with GrabCut (graph_cut)
