@@ -59,3 +59,12 @@ TEST(Contours, ExtrapolationAndInterpolationAreExactOnLinearMotion) {
   EXPECT_THROW(cmocap::extrapolate_contour(at(0), 1, at(2), 1, 3), cmocap::InvalidArgument);
   EXPECT_THROW(cmocap::interpolate_contour(at(0), 0, Points{{0, 0}, {1, 1}}, 2, 1), cmocap::InvalidArgument);
 }
+
+TEST(Contours, BoundingBoxIsTheExtremeCoordinates) {
+  const cmocap::Bounds b = cmocap::bounding_box({{3.0, -1.0}, {-2.5, 4.0}, {1.0, 7.5}});
+  EXPECT_EQ(b.lo, glm::dvec2(-2.5, -1.0));
+  EXPECT_EQ(b.hi, glm::dvec2(3.0, 7.5));
+  const cmocap::Bounds none = cmocap::bounding_box({});
+  EXPECT_EQ(none.lo, glm::dvec2(0.0));
+  EXPECT_EQ(none.hi, glm::dvec2(0.0));
+}

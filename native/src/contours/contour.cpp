@@ -1,6 +1,7 @@
 #include "cmocap/contours/contour.hpp"
 
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <string>
 
@@ -74,6 +75,13 @@ double signed_area(const Points& points) {
     a += p.x * q.y - q.x * p.y;
   }
   return 0.5 * a;
+}
+
+Bounds bounding_box(const Points& points) {
+  if (points.empty()) return {};
+  Bounds b{points[0], points[0]};
+  for (const auto& p : points) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
+  return b;
 }
 
 }  // namespace cmocap

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/common.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -108,8 +107,7 @@ void limit_to_region(cv::Mat& q, const cv::Mat& map_x, const cv::Mat& map_y, con
 Points untangle_contour(const Points& points, double spacing_weight, double even_spacing) {
   if (points.size() < 3) return points;
   // The contour's own box, not clipped to any image: points off the frame keep their place.
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const auto [lo, hi] = bounding_box(points);
   if (!(hi.x - lo.x < 8192.0 && hi.y - lo.y < 8192.0)) return points;  // bounds the raster (64 MB)
   const cv::Rect box(static_cast<int>(std::floor(lo.x)) - 2, static_cast<int>(std::floor(lo.y)) - 2,
                      static_cast<int>(std::ceil(hi.x - lo.x)) + 5, static_cast<int>(std::ceil(hi.y - lo.y)) + 5);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -106,8 +105,7 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   est.tracked = static_cast<int>(src.size());
   if (src.empty()) return est;
 
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const auto [lo, hi] = bounding_box(points);
   // Global motion: homography when there are enough corners, else a similarity, else a translation.
   cv::Mat h;
   std::vector<uchar> inlier;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
@@ -106,9 +105,8 @@ Growth grow_region(const cv::Mat& bgr, const Points& points, const ColourModel& 
 Growth grow_region(const cv::Mat& bgr, const Points& points, const LogRatioTable& colours, const TrackSettings& s) {
   Growth out{points, 0.0};
   if (colours.empty() || points.size() < 3 || !(s.grow_reach > 0.0)) return out;
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const double reach = s.grow_reach * glm::length(hi - lo);
+  const Bounds b = bounding_box(points);
+  const double reach = s.grow_reach * glm::length(b.hi - b.lo);
   if (!(reach >= 1.0)) return out;
   const cv::Rect box = contour_box(points, reach + 2.0, bgr.size());
   if (box.width < 4 || box.height < 4) return out;

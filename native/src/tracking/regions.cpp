@@ -7,10 +7,8 @@
 namespace cmocap {
 
 cv::Rect contour_box(const Points& points, double margin, cv::Size size) {
-  double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
-  for (const auto& p : points) {
-    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-  }
+  const Bounds b = bounding_box(points);
+  const double x0 = b.lo.x, x1 = b.hi.x, y0 = b.lo.y, y1 = b.hi.y;
   // Clamp before converting so that far-away points cannot overflow int.
   auto clamp = [](double v, int hi) { return static_cast<int>(std::clamp(v, -1.0, static_cast<double>(hi) + 1.0)); };
   const cv::Rect box(cv::Point(clamp(std::floor(x0 - margin), size.width), clamp(std::floor(y0 - margin), size.height)),

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <exception>
-#include <glm/common.hpp>
 #include <opencv2/core/utility.hpp>
 
 #include "cmocap/core/errors.hpp"
@@ -57,10 +56,8 @@ bool Sweep::covers(const Leg& leg, int frame) const {
 void Sweep::largest_first(std::vector<size_t>& legs) const {
   std::vector<std::pair<double, size_t>> by_area;
   for (size_t i : legs) {
-    const Points& p = runs_.at(i).current;
-    glm::dvec2 lo = p.empty() ? glm::dvec2(0.0) : p[0], hi = lo;
-    for (const auto& q : p) lo = glm::min(lo, q), hi = glm::max(hi, q);
-    by_area.emplace_back(-(hi.x - lo.x) * (hi.y - lo.y), i);
+    const Bounds b = bounding_box(runs_.at(i).current);
+    by_area.emplace_back(-(b.hi.x - b.lo.x) * (b.hi.y - b.lo.y), i);
   }
   std::stable_sort(by_area.begin(), by_area.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (size_t k = 0; k < legs.size(); ++k) legs[k] = by_area[k].second;

@@ -31,4 +31,10 @@ Points normals(const Points& points, bool closed);
 // Shoelace area in image coordinates; positive when the points run clockwise on screen (y down).
 double signed_area(const Points& points);
 
+// The smallest and largest x and y of the points (both (0, 0) for none).
+struct Bounds {
+  glm::dvec2 lo, hi;
+};
+Bounds bounding_box(const Points& points);
+
 }  // namespace cmocap
