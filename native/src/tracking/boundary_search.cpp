@@ -130,13 +130,18 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 
 namespace {
 
+// `points` when no two of its edges cross, else untangled (loops would turn the normals inside out).
+Points untangled(const Points& points, const TrackSettings& s) {
+  return is_simple(points) ? points : untangle_contour(points, s.spacing_weight, s.even_spacing);
+}
+
 // One search of +-range_px along the normals of `predicted` with the log-ratio table `colours`.
 BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
                            const TrackSettings& s, double range_px, double gain) {
   BoundarySearch out;
   out.points = predicted;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
-  const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
+  const Points prior = untangled(predicted, s);
 
   const int range = std::max(1, static_cast<int>(std::lround(range_px)));
   const int k_count = 2 * range + 1;
@@ -241,7 +246,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
     const double kept = std::abs(t) > s.segment_tolerance ? t - std::copysign(s.segment_tolerance, t) : 0.0;
     moved[i] = prior[i] + kept * normal[i];
   }
-  out.points = is_simple(moved) ? moved : untangle_contour(moved, s.spacing_weight, s.even_spacing);
+  out.points = untangled(moved, s);
   out.agreement = static_cast<double>(supported) / n;
   out.ok = true;
   return out;
@@ -254,7 +259,7 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   if (key_model.empty()) return {predicted, 0.0, false};
   // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
   // by a few px only, which changes a 6-25 px band's colours little.
-  const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
+  const Points prior = untangled(predicted, s);
   const ColourModel model =
       blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band, gain), s.background_update);
   LogRatioTable colours(model, kLogRatioClip);
