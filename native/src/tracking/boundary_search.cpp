@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/common.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -106,9 +105,9 @@ void limit_to_region(cv::Mat& q, const cv::Mat& map_x, const cv::Mat& map_y, con
 }  // namespace
 
 Points untangle_contour(const Points& points, double spacing_weight, double even_spacing) {
+  if (points.size() < 3) return points;
   // The contour's own box, not clipped to any image: points off the frame keep their place.
-  glm::dvec2 lo = points[0], hi = points[0];
-  for (const auto& p : points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const auto [lo, hi] = bounding_box(points);
   if (!(hi.x - lo.x < 8192.0 && hi.y - lo.y < 8192.0)) return points;  // bounds the raster (64 MB)
   const cv::Rect box(static_cast<int>(std::floor(lo.x)) - 2, static_cast<int>(std::floor(lo.y)) - 2,
                      static_cast<int>(std::ceil(hi.x - lo.x)) + 5, static_cast<int>(std::ceil(hi.y - lo.y)) + 5);
@@ -131,13 +130,18 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
 
 namespace {
 
-// One search of +-range_px along the normals of `predicted` with the colour model `model`.
+// `points` when no two of its edges cross, else untangled (loops would turn the normals inside out).
+Points untangled(const Points& points, const TrackSettings& s) {
+  return is_simple(points) ? points : untangle_contour(points, s.spacing_weight, s.even_spacing);
+}
+
+// One search of +-range_px along the normals of `predicted` with the log-ratio table `colours`.
 BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
                            const TrackSettings& s, double range_px, double gain) {
   BoundarySearch out;
   out.points = predicted;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
-  const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
+  const Points prior = untangled(predicted, s);
 
   const int range = std::max(1, static_cast<int>(std::lround(range_px)));
   const int k_count = 2 * range + 1;
@@ -242,7 +246,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
     const double kept = std::abs(t) > s.segment_tolerance ? t - std::copysign(s.segment_tolerance, t) : 0.0;
     moved[i] = prior[i] + kept * normal[i];
   }
-  out.points = is_simple(moved) ? moved : untangle_contour(moved, s.spacing_weight, s.even_spacing);
+  out.points = untangled(moved, s);
   out.agreement = static_cast<double>(supported) / n;
   out.ok = true;
   return out;
@@ -255,7 +259,7 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   if (key_model.empty()) return {predicted, 0.0, false};
   // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
   // by a few px only, which changes a 6-25 px band's colours little.
-  const Points prior = is_simple(predicted) ? predicted : untangle_contour(predicted, s.spacing_weight, s.even_spacing);
+  const Points prior = untangled(predicted, s);
   const ColourModel model =
       blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band, gain), s.background_update);
   LogRatioTable colours(model, kLogRatioClip);
@@ -263,9 +267,13 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range, gain);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.
+  // A pass that cannot search (its narrower box off the frame) leaves what the passes before found.
   BoundarySearch out = first;
-  for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass)
-    out = search_once(bgr, out.points, colours, s, s.search_refine_range, gain);
+  for (int pass = 0; out.ok && s.search_refine_range > 0.0 && pass < s.search_refine_passes; ++pass) {
+    BoundarySearch next = search_once(bgr, out.points, colours, s, s.search_refine_range, gain);
+    if (!next.ok) break;
+    out = std::move(next);
+  }
   return out;
 }
 
