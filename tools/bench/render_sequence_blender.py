@@ -65,7 +65,7 @@ def paint(skin, rig_name, rng):
         dominant = max(v.groups, key=lambda g: g.weight, default=None)
         part = part_colour(rig_name, names[dominant.group]) if dominant else SKIN
         if part == SHIRT and int(v.co.z * 25.0) % 2 == 0:
-            part = (0.8, 0.75, 0.7)  # white stripes, 4 cm apart
+            part = (0.8, 0.75, 0.7)  # white stripes 4 cm wide, 8 cm apart
         colours[v.index, :3] = np.array(part) * rng.uniform(0.75, 1.25)
         colours[v.index, 3] = 1.0
     attribute = mesh.color_attributes.new("clothes", "FLOAT_COLOR", "POINT")
