@@ -8,8 +8,6 @@ Takes about 40 s (Blender renders 50 frames). Skipped without Blender or ../shar
 import shutil
 import sys
 
-import cv2
-import numpy as np
 import pytest
 
 from conftest import ROOT, SHARED
@@ -25,18 +23,11 @@ def test_a_rendered_horse_swinging_its_legs_is_tracked_unassisted(tmp_path):
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     import make_rendered_sequence
+    from bench_tracking_davis import cmocap_tracker
     from contour_mocap import cmocap
 
     make_rendered_sequence.make_sequence("horse", tmp_path, frames=50, size=(640, 360))
-    frames = {}
-
-    def track_segment(frame_paths, start, end, points):
-        if not frames:
-            frames["clip"] = cmocap.InMemoryFrames([cv2.imread(p) for p in frame_paths])
-        tracked, _, _ = cmocap.track_contour(frames["clip"], start, points.astype(np.float64), end, closed=True)
-        return tracked[1:]
-
-    result = cp.run(track_segment, str(tmp_path), key_every=0)
+    result = cp.run(cmocap_tracker(cmocap, cmocap.TrackSettings(), {}), str(tmp_path), key_every=0)
     assert result["frames_scored"] == 49
     assert result["mean_F"] >= 0.85, result["mean_F"]
     assert result["min_F"] >= 0.70, result["min_F"]

@@ -50,6 +50,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 # ../shared from the project root; from a worktree (wt/NAME) it is one level further up.
 SHARED = next((d / "shared" for d in ROOT.parents if (d / "shared" / "eval").is_dir()), ROOT.parent / "shared")
 sys.path.insert(0, str(ROOT / "build" / "addon"))
+from make_rendered_sequence import SUBJECTS, rendered_sequence  # noqa: E402
 
 
 def overrides_only(doc):
@@ -223,7 +224,7 @@ def cmocap_tracker(cmocap, settings, confidences, key_outlines=None, drawn=None)
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sequence", default=str(SHARED / "data" / "davis" / "horsejump-high"))
-    ap.add_argument("--rendered", choices=["walk", "dance", "horse"],
+    ap.add_argument("--rendered", choices=SUBJECTS,
                     help="a rendered subject instead of --sequence (make_rendered_sequence.py; rendered once)")
     ap.add_argument("--plot", default=str(ROOT / "docs" / "images" / "tracking_davis_f.png"))
     ap.add_argument("--json", help="write the full results here")
@@ -244,7 +245,6 @@ def main():
         return 0
     workdir = tempfile.TemporaryDirectory()
     if args.rendered:
-        from make_rendered_sequence import rendered_sequence
         args.sequence = rendered_sequence(args.rendered)
     if args.variant:
         args.sequence = variant_sequence(args.sequence, args.variant, workdir.name)

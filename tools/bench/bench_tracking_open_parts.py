@@ -16,6 +16,7 @@ import argparse
 import sys
 
 import bench_tracking_davis as davis
+from make_rendered_sequence import SUBJECTS, rendered_sequence
 
 
 def boundary_distance(cv2, np, mask):
@@ -42,7 +43,7 @@ def scores(cv2, np, masks, tracked, tol):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sequence", default=str(davis.SHARED / "data" / "davis" / "horsejump-high"))
-    ap.add_argument("--rendered", choices=["walk", "dance", "horse"],
+    ap.add_argument("--rendered", choices=SUBJECTS,
                     help="a rendered subject instead of --sequence (make_rendered_sequence.py; rendered once)")
     ap.add_argument("--pieces", type=int, default=10)
     ap.add_argument("--points", type=int, default=50)
@@ -52,7 +53,6 @@ def main():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
         return 0
     if args.rendered:
-        from make_rendered_sequence import rendered_sequence
         args.sequence = rendered_sequence(args.rendered)
     sys.path.insert(0, str(davis.SHARED / "eval"))
     import contour_protocol as cp

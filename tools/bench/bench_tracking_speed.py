@@ -56,6 +56,10 @@ def source_frames(count, size):
     return frames, outline
 
 
+def ratios_text(ratios):
+    return f"ratios {' '.join(f'{r:.2f}' for r in ratios)}, median {statistics.median(ratios):.2f}"
+
+
 def encode_clip(frames, workdir):
     """The frames as an H.264 file (ffmpeg, libx264 defaults) in workdir."""
     h, w = frames[0].shape[:2]
@@ -192,13 +196,11 @@ def main():
                 use_cores(threads)
             if decodes:
                 ratios = [t / d for t, d in zip(tracks, decodes)]
-                print(f"  default against decoding, {len(ratios)} alternating pairs: ratios "
-                      f"{' '.join(f'{r:.2f}' for r in ratios)}, median {statistics.median(ratios):.2f} "
+                print(f"  default against decoding, {len(ratios)} alternating pairs: {ratios_text(ratios)} "
                       f"(median ms/frame: decode {1e3 * statistics.median(decodes):.1f}, "
                       f"track {1e3 * statistics.median(tracks):.1f})")
                 mixed_ratios = [t / d for t, d in zip(mixed_tracks, decodes)]
-                print(f"  1 outline + 9 open against the same decoding: ratios "
-                      f"{' '.join(f'{r:.2f}' for r in mixed_ratios)}, median {statistics.median(mixed_ratios):.2f} "
+                print(f"  1 outline + 9 open against the same decoding: {ratios_text(mixed_ratios)} "
                       f"(median track {1e3 * statistics.median(mixed_tracks):.1f} ms/frame)")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:

@@ -22,12 +22,12 @@ cv::Mat coarse_grey(const cv::Mat& grey) {
   if (grey.type() != CV_8UC1) throw InvalidArgument("coarse_grey: the frame must be an 8-bit single-channel image");
   const double shrink = static_cast<double>(kCoarseSide) / std::max(grey.cols, grey.rows);
   if (grey.empty()) return grey.clone();
-  cv::Mat out;
   if (shrink >= 1.0) {  // small enough already: only the near-saturated pixels marked
-    out = grey.clone();
+    cv::Mat out = grey.clone();
     out.setTo(255, grey >= kClipped);
     return out;
   }
+  cv::Mat out;
   const cv::Size size(std::max(1, static_cast<int>(std::lround(grey.cols * shrink))),
                       std::max(1, static_cast<int>(std::lround(grey.rows * shrink))));
   // Every second row when there are plenty (a view, no copy; read only): half the cost per frame, and a

@@ -105,8 +105,9 @@ struct TrackSettings {
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
   double background_update = 0.5;
-  // With the boundary search (graph_cut off): at a start or key frame, the contour's region grows into neighbouring pixels whose colour is much more
-  // the object's than the surroundings' (log ratio below -grow_threshold, nats), up to grow_reach (fraction
+  // With the boundary search (graph_cut off): at a start or key frame, the contour's region grows into
+  // neighbouring pixels whose colour is much more the object's than the surroundings' (log ratio below
+  // -grow_threshold, nats), up to grow_reach (fraction
   // of the contour's bounding-box diagonal, dimensionless) beyond it: parts a key left out (a leg lost
   // before it) are tracked again. Only when that adds at least grow_min_area of the enclosed area
   // (dimensionless) do the points next to each grown part spread along it (the others stay); at a start or key
