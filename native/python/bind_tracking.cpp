@@ -118,6 +118,17 @@ T field_or(const py::dict& d, const char* name, T fallback) {
   return d.contains(name) ? d[name].cast<T>() : fallback;
 }
 
+// A contour's "follow": the index of another contour in the list, or None / absent (-1).
+int follow_from(const py::dict& d, size_t k) {
+  if (!d.contains("follow") || d["follow"].is_none()) return -1;
+  const py::object value = d["follow"];
+  if (!py::isinstance<py::int_>(value) || py::isinstance<py::bool_>(value))
+    throw py::type_error("contours[" + std::to_string(k) + "].follow must be a contour index (int) or None");
+  const long index = value.cast<long>();
+  if (index < 0) throw py::value_error("contours[" + std::to_string(k) + "].follow must be >= 0 or None");
+  return static_cast<int>(index);
+}
+
 // The Python FrameTracker: keeps the frames alive and lets one thread at a time use the tracker.
 struct PyFrameTracker {
   std::shared_ptr<FrameProvider> frames;
@@ -349,7 +360,7 @@ Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors a
         if (py::isinstance<py::str>(contours)) throw py::type_error("contours must be a list of dicts");
         std::vector<ContourTrack> jobs;
         for (size_t k = 0; k < contours.size(); ++k) {
-          const py::dict d = contour_dict(contours[k], k, {"points", "start_frame", "end_frame", "keys", "closed", "settings"});
+          const py::dict d = contour_dict(contours[k], k, {"points", "start_frame", "end_frame", "keys", "closed", "settings", "follow"});
           const std::string prefix = "contours[" + std::to_string(k) + "].";
           if (!d.contains("start_frame") || !d.contains("end_frame"))
             throw py::value_error("contours[" + std::to_string(k) + "]: needs 'start_frame' and 'end_frame'");
@@ -360,6 +371,7 @@ Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors a
           c.keys = keys_from(d.contains("keys") ? py::object(d["keys"]) : py::none(), prefix);
           c.closed = field_or<bool>(d, "closed", true);
           c.settings = settings_or_default(d.contains("settings") ? py::object(d["settings"]) : py::none());
+          c.follow = follow_from(d, k);
           jobs.push_back(std::move(c));
         }
         const TrackProgress told = progress_from(progress);
@@ -376,11 +388,16 @@ Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors a
 Track several contours of one clip together (the per-frame work is shared, contours run in parallel on
 cmocap.get_num_threads() threads). `contours` is a list of dicts with the arguments of track_contour:
 {"points": (N, 2), "start_frame": int, "end_frame": int, "keys": {frame: (N, 2)} (optional),
-"closed": bool (default True), "settings": TrackSettings (optional)}; each may have its own range, keys
-and settings. Returns a list with one (points, confidence, outside) tuple per contour, exactly what
-track_contour returns for it alone. progress: as track_contour's, done and total counting every contour's
-frames. Errors as track_contour (raised before any work), and ValueError for a missing or unknown dict
-field. The GIL is released while tracking.)doc");
+"closed": bool (default True), "settings": TrackSettings (optional), "follow": int (optional)}; each may
+have its own range, keys and settings. Returns a list with one (points, confidence, outside) tuple per
+contour, exactly what track_contour returns for it alone, except for a follower: "follow": k makes the
+contour's motion prediction the motion of contour k (its points carried along by the nearest of k's points),
+in the frames both track in the same direction, before its own refinement. Give a piece of an outline (a
+leg, the back) the whole outline to follow: the outline's colour models hold it where the piece's own
+motion fit slips. Contour k must not follow another. progress: as track_contour's, done and total counting
+every contour's frames. Errors as track_contour (raised before any work), ValueError for a missing or
+unknown dict field or a bad "follow" (out of range, itself, a follower). The GIL is released while
+tracking.)doc");
 
   py::class_<PyFrameTracker>(m, "FrameTracker", R"doc(
 Interactive tracking of several contours, one frame per advance(): results can be shown as they come,
@@ -392,10 +409,11 @@ Per-frame work is shared by the contours as in track_contours.)doc")
              if (py::isinstance<py::str>(contours)) throw py::type_error("contours must be a list of dicts");
              std::vector<FrameTracker::Contour> list;
              for (size_t k = 0; k < contours.size(); ++k) {
-               const py::dict d = contour_dict(contours[k], k, {"points", "closed", "settings"});
+               const py::dict d = contour_dict(contours[k], k, {"points", "closed", "settings", "follow"});
                const std::string what = "contours[" + std::to_string(k) + "].points";
                list.push_back({points_from_array(d["points"], what.c_str()), field_or<bool>(d, "closed", true),
-                               settings_or_default(d.contains("settings") ? py::object(d["settings"]) : py::none())});
+                               settings_or_default(d.contains("settings") ? py::object(d["settings"]) : py::none()),
+                               follow_from(d, k)});
              }
              py::gil_scoped_release release;  // learning the colour models at the start frame takes a while
              t->tracker = std::make_unique<FrameTracker>(*t->frames, start_frame, end_frame, std::move(list));
@@ -403,7 +421,8 @@ Per-frame work is shared by the contours as in track_contours.)doc")
            }),
            py::arg("frames"), py::arg("start_frame"), py::arg("end_frame"), py::arg("contours"), R"doc(
 frames: a cmocap.FrameProvider or a list of numpy images. contours: a list of dicts {"points": (N, 2) at
-start_frame, "closed": bool (default True), "settings": TrackSettings (optional)}. Tracks from start_frame
+start_frame, "closed": bool (default True), "settings": TrackSettings (optional), "follow": int (optional,
+the index of the contour whose motion carries this one, as in track_contours)}. Tracks from start_frame
 towards end_frame (before it: backward). IndexError for frames outside the clip, ValueError for bad contours.)doc")
       .def_property_readonly("start_frame", [](const PyFrameTracker& t) { return t.tracker->start(); })
       .def_property_readonly("end_frame", [](const PyFrameTracker& t) { return t.tracker->end(); })

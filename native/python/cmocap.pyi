@@ -391,14 +391,15 @@ FrameResult = Tuple[npt.NDArray[np.float64], float, npt.NDArray[np.bool_]]      
 
 
 # Several contours together, per-frame work shared, contours in parallel. Each dict: {"points", "start_frame",
-# "end_frame", optional "keys", "closed", "settings"}; result k == track_contour of contour k alone.
+# "end_frame", optional "keys", "closed", "settings", "follow"}; result k == track_contour of contour k alone,
+# except for a contour with "follow": j (an index): its motion prediction is contour j's motion.
 def track_contours(frames: Frames, contours: Sequence[dict],
                    progress: Optional[Callable[[int, int], Optional[bool]]] = None) -> List[TrackResult]: ...
 
 
 class FrameTracker:
     """Interactive tracking of several contours, one frame per advance(). Contour dicts: {"points" (N, 2) at
-    start_frame, optional "closed" (default True), "settings"}."""
+    start_frame, optional "closed" (default True), "settings", "follow" (as in track_contours)}."""
     def __init__(self, frames: Frames, start_frame: int, end_frame: int, contours: Sequence[dict]) -> None: ...
     start_frame: int
     end_frame: int

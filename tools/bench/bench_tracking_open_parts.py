@@ -6,6 +6,8 @@ parts (a leg's outline, the back): this cuts the frame-0 mask's outline into --p
 points, tracks them as open contours together from frame 0 (unassisted, default settings), and reports per
 frame the share of points within the protocol's tolerance (ceil(0.008 x diagonal) px) of the true boundary and
 their mean distance to it, with the closed whole outline's points (same protocol, 200 points) for comparison.
+The same pieces are then tracked once more together with the whole outline, each following it (track_contours'
+"follow"): their motion prediction is the outline's motion, their refinement their own.
 
     /usr/bin/python3 tools/bench/bench_tracking_open_parts.py [--pieces 10] [--points 50] [--set name=value ...]
         [--sequence DIR | --rendered walk|dance|horse]
@@ -71,11 +73,15 @@ def main():
                                       closed=False) for k in range(args.pieces)]
     open_runs = cmocap.track_contours(frames, [dict(points=p, start_frame=0, end_frame=last, closed=False,
                                                     settings=settings) for p in pieces])
-    whole, _, _ = cmocap.track_contour(frames, 0, cp.initial_contour(masks[0], 200).astype("float64"), last,
-                                       closed=True, settings=settings)
+    whole_job = dict(points=cp.initial_contour(masks[0], 200).astype("float64"), start_frame=0, end_frame=last,
+                     closed=True, settings=settings)
+    together = cmocap.track_contours(frames, [whole_job] + [
+        dict(points=p, start_frame=0, end_frame=last, closed=False, settings=settings, follow=0) for p in pieces])
+    whole = together[0][0]
     h, w = masks[0].shape
     tol = int(np.ceil(0.008 * np.hypot(h, w)))
     rows = (("open pieces", scores(cv2, np, masks, [np.asarray(r[0]) for r in open_runs], tol)),
+            ("pieces following whole", scores(cv2, np, masks, [np.asarray(r[0]) for r in together[1:]], tol)),
             ("closed whole outline", scores(cv2, np, masks, [np.asarray(whole)], tol)))
     print(f"{args.pieces} open pieces x {args.points} points; share of points within {tol} px of the true boundary")
     print(f"{'contours':22s} {'mean':>6s} {'min':>6s} {'f1-10':>6s} {'f11-25':>6s} {'f26-49':>6s} {'mean px':>8s}")

@@ -42,7 +42,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
 }
 
 TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>* corners,
-                      const StepGuide* guide) {
+                      const StepGuide* guide, const GivenMotion* given) {
   const TrackSettings& s = run.settings;
   const Points& at_from = run.current;
   const bool closed = run.closed;
@@ -50,7 +50,12 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   // 1. Motion prediction (constant velocity when it is off or finds nothing to track).
   Points guess = run.before.size() == at_from.size() ? extrapolate_contour(run.before, 0, at_from, 1, 2) : at_from;
   double motion = 0.0, agreement = 1.0, fit = 0.0;
-  if (s.predict_motion) {
+  const bool predicts = s.predict_motion || given;
+  if (given && given->points.size() == at_from.size()) {
+    if (!run.whole.empty()) run.whole = carried_along(at_from, given->points, run.whole);
+    guess = given->points;
+    motion = std::clamp(given->support, 0.0, 1.0);
+  } else if (s.predict_motion) {
     const MotionEstimate est = predict_motion(from, to, at_from, closed, s, corners);
     if (!est.global.empty() && !run.whole.empty()) run.whole = apply_motion(est.global, run.whole);
     if (est.tracked > 0) {
@@ -104,7 +109,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   double c = 0.0;
   if (closed) {
     c = s.segment ? 0.35 * motion + 0.4 * agreement + 0.25 * support : 0.6 * motion + 0.4 * support;
-    if (!s.predict_motion) c = support;
+    if (!predicts) c = support;
     // The colours across the contour flag most of the frames where it went wrong (docs/benchmarks.md,
     // "Confidence").
     if (has_colours) c = 0.5 * c + 0.5 * fit;
@@ -112,7 +117,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     // Edges and static background corners stay strong where an open contour slipped onto another edge; the
     // colours either side do not (docs/benchmarks.md, open contours over parts).
     const double sides = side_similarity(run.sides, side_colours(to.bgr(), guess, false));
-    c = 0.7 * sides + (s.predict_motion ? 0.18 * motion + 0.12 * support : 0.3 * support);
+    c = 0.7 * sides + (predicts ? 0.18 * motion + 0.12 * support : 0.3 * support);
   }
   out.confidence = std::clamp(c, 0.0, 1.0);
   out.outside = outside_image(guess, to.grey().size());

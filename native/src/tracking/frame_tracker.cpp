@@ -38,6 +38,31 @@ void check_contour(const FrameProvider& frames, const ContourTrack& c, const std
   }
 }
 
+// Contour k's `follow`: -1, or another contour that follows none.
+template <typename Contours>
+void check_follow(const Contours& contours, size_t k, int follow) {
+  if (follow < 0) return;
+  const std::string who = "contour " + std::to_string(k);
+  if (static_cast<size_t>(follow) >= contours.size())
+    throw InvalidArgument(who + " follows contour " + std::to_string(follow) + ", but there are only " +
+                          std::to_string(contours.size()));
+  if (static_cast<size_t>(follow) == k) throw InvalidArgument(who + " follows itself");
+  if (contours[static_cast<size_t>(follow)].follow >= 0)
+    throw InvalidArgument(who + " follows contour " + std::to_string(follow) + ", which itself follows contour " +
+                          std::to_string(contours[static_cast<size_t>(follow)].follow) +
+                          ": a followed contour must be tracked on its own");
+}
+
+// Each leg's follow, from contour indices to positions among the legs of one sweep (`contour_of[j]` is leg
+// j's contour): -1 where the followed contour has no leg in that sweep.
+void follow_in_sweep(std::vector<Leg>& legs, const std::vector<size_t>& contour_of, const std::vector<ContourTrack>& contours) {
+  for (size_t j = 0; j < legs.size(); ++j) {
+    const int parent = contours[contour_of[j]].follow;
+    const auto at = std::find(contour_of.begin(), contour_of.end(), static_cast<size_t>(parent));
+    legs[j].follow = parent >= 0 && at != contour_of.end() ? static_cast<int>(at - contour_of.begin()) : -1;
+  }
+}
+
 // A leg's results by frame, filled as its sweep passes.
 struct LegResults {
   int first = 0;
@@ -76,7 +101,9 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
   std::vector<Leg> legs;
   for (size_t i = 0; i < contours.size(); ++i) {
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
-    legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings, {}});
+    check_follow(contours, i, contours[i].follow);
+    legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings, {},
+                    contours[i].follow});
   }
   sweep_ = std::make_unique<Sweep>(frames, end >= start ? 1 : -1, std::move(legs));
 }
@@ -108,8 +135,10 @@ Points FrameTracker::points(size_t i) const {
 
 std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
                                                       const TrackProgress& progress) {
-  for (size_t k = 0; k < contours.size(); ++k)
+  for (size_t k = 0; k < contours.size(); ++k) {
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
+    check_follow(contours, k, contours[k].follow);
+  }
 
   // Each contour with keys: first a leg back from its last key to its start, then the leg forward from its
   // start through every key to its end. Between two keys the leg forward is guided by the leg back: each
@@ -122,6 +151,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   std::vector<std::vector<int>> anchor_frames(n);
   std::vector<std::map<int, Points>> anchors(n);
   std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> back, ahead;
+  std::map<int, std::vector<size_t>> back_contours, ahead_contours;  // per sweep, each leg's contour
   for (size_t k = 0; k < n; ++k) {
     const ContourTrack& c = contours[k];
     const int dir = direction(c);
@@ -135,6 +165,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
       backward[k].first = last_key;
       back[-dir].first.push_back({last_key, c.start, anchors[k], c.closed, c.settings, {}});
       back[-dir].second.push_back(&backward[k]);
+      back_contours[-dir].push_back(k);
     }
   }
   // The total is known before the legs forward are made: they run from every contour's start to its end.
@@ -143,6 +174,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     for (const Leg& leg : entry.second.first) total += std::abs(leg.last - leg.first);
   for (const ContourTrack& c : contours) total += std::abs(c.end - c.start);
   bool going = true;
+  for (auto& [dir, sweep] : back) follow_in_sweep(sweep.first, back_contours[dir], contours);
   for (auto& [dir, sweep] : back)
     if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
 
@@ -159,7 +191,9 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     forward[k].first = c.start;
     ahead[dir].first.push_back({c.start, c.end, anchors[k], c.closed, c.settings, std::move(guides)});
     ahead[dir].second.push_back(&forward[k]);
+    ahead_contours[dir].push_back(k);
   }
+  for (auto& [dir, sweep] : ahead) follow_in_sweep(sweep.first, ahead_contours[dir], contours);
   for (auto& [dir, sweep] : ahead)
     if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
 

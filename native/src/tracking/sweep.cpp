@@ -4,6 +4,7 @@
 #include <exception>
 #include <opencv2/core/utility.hpp>
 
+#include "cmocap/contours/propagate.hpp"
 #include "cmocap/core/errors.hpp"
 #include "cmocap/tracking/motion.hpp"
 
@@ -36,6 +37,13 @@ Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
   for (const Leg& leg : legs_) {
     if ((leg.last - leg.first) * dir_ < 0 || !leg.anchors.count(leg.first))
       throw InvalidArgument("sweep: a leg must start at an anchor and run in the sweep's direction");
+    if (leg.follow >= 0) {
+      const auto parent = static_cast<size_t>(leg.follow);
+      if (parent >= legs_.size() || &legs_[parent] == &leg)
+        throw InvalidArgument("sweep: a leg follows leg " + std::to_string(leg.follow) + ", which is not another leg");
+      if (legs_[parent].follow >= 0)
+        throw InvalidArgument("sweep: a leg follows leg " + std::to_string(leg.follow) + ", which follows another");
+    }
     frame_ = dir_ > 0 ? std::min(frame_, leg.first) : std::max(frame_, leg.first);
     end_ = dir_ > 0 ? std::max(end_, leg.last) : std::min(end_, leg.last);
     runs_.emplace_back(leg.closed, leg.settings);
@@ -63,6 +71,12 @@ void Sweep::largest_first(std::vector<size_t>& legs) const {
   for (size_t k = 0; k < legs.size(); ++k) legs[k] = by_area[k].second;
 }
 
+bool Sweep::carried(size_t i, int to) const {
+  const int parent = legs_[i].follow;
+  return parent >= 0 && covers(legs_[static_cast<size_t>(parent)], to - dir_) &&
+         covers(legs_[static_cast<size_t>(parent)], to) && !legs_[i].anchors.count(to);
+}
+
 bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
 
 Points Sweep::points(size_t i) const { return scale_.at(i).to_clip(runs_.at(i).current); }
@@ -80,7 +94,8 @@ void Sweep::restart(size_t i, const Points& points) {
 void Sweep::pick_next_corners(size_t i, SharedFrame& frame) {
   corners_frame_[i] = -1;
   const int next = frame.index() + dir_;
-  if (!legs_[i].settings.predict_motion || !covers(legs_[i], next) || legs_[i].anchors.count(next)) return;
+  if (!legs_[i].settings.predict_motion || !covers(legs_[i], next) || legs_[i].anchors.count(next) || carried(i, next))
+    return;
   corners_[i] = motion_corners(frame, runs_[i].current, runs_[i].closed, runs_[i].settings);
   corners_frame_[i] = frame.index();
 }
@@ -97,7 +112,7 @@ void Sweep::load_ahead(int to, int keep) {
       SharedFrame& frame = shared.get(next, keep, to);
       for (size_t i : going_on) {  // what the next step into it needs: LK pyramids, the brightness estimate's image
         const TrackSettings& s = legs_[i].settings;
-        if (legs_[i].anchors.count(next)) continue;
+        if (legs_[i].anchors.count(next) || carried(i, next)) continue;
         if (s.predict_motion) frame.pyramid(s.lk_window, s.lk_levels);
         if (follows_brightness(legs_[i].closed, s)) frame.coarse_grey();
       }
@@ -114,7 +129,7 @@ void Sweep::prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<siz
   // already: a's in the step before, b's while it ran).
   std::vector<size_t> predicting, picking;
   for (size_t i : stepped)
-    if (legs_[i].settings.predict_motion) {
+    if (legs_[i].settings.predict_motion && !carried(i, b.index())) {
       predicting.push_back(i);
       if (corners_frame_[i] != a.index()) picking.push_back(i);
     }
@@ -169,11 +184,12 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
     frames[scale] = {&a, &b};
     prepare_motion(a, b, legs);
   }
-  // Largest contours first: with several threads the last one to finish is then a small one.
-  largest_first(active);
-  parallel(active.size() + 1, [&](size_t k) {
-    if (k == 0) return load_ahead(to, from);
-    const size_t i = active[k - 1];
+  // Followers step after the others, carried along by the motion of the leg each follows.
+  std::vector<size_t> leading, following;
+  for (size_t i : active) (carried(i, to) ? following : leading).push_back(i);
+  std::map<size_t, Points> followed_before;  // clip px, at `from`
+  for (size_t i : following) followed_before.try_emplace(static_cast<size_t>(legs_[i].follow), points(legs_[i].follow));
+  const auto step = [&](size_t i) {
     const auto [a, b] = frames.at(scale_[i]);
     const auto anchor = legs_[i].anchors.find(to);
     if (anchor != legs_[i].anchors.end()) {
@@ -183,13 +199,29 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       const auto g = legs_[i].guides.find(to);
       StepGuide guide;
       if (g != legs_[i].guides.end()) guide = {scale_[i].to_working(g->second.points), g->second.weight};
+      GivenMotion given;
+      const bool follows = carried(i, to);
+      if (follows) {
+        const auto parent = static_cast<size_t>(legs_[i].follow);
+        given = {scale_[i].to_working(carried_along(followed_before.at(parent), out[parent]->points, points(i))),
+                 out[parent]->confidence};
+      }
+      const bool own_motion = legs_[i].settings.predict_motion && !follows;
       out[i] = in_clip(scale_[i],
-                       step_run(runs_[i], *a, *b, legs_[i].settings.predict_motion ? &corners_[i] : nullptr,
-                                g != legs_[i].guides.end() ? &guide : nullptr),
+                       step_run(runs_[i], *a, *b, own_motion ? &corners_[i] : nullptr,
+                                g != legs_[i].guides.end() ? &guide : nullptr, follows ? &given : nullptr),
                        clip_size_);
     }
     pick_next_corners(i, *b);
+  };
+  // Largest contours first: with several threads the last one to finish is then a small one.
+  largest_first(leading);
+  parallel(leading.size() + 1, [&](size_t k) {
+    if (k == 0) return load_ahead(to, from);
+    step(leading[k - 1]);
   });
+  largest_first(following);
+  parallel(following.size(), [&](size_t k) { step(following[k]); });
   frame_ = to;
   return out;
 }

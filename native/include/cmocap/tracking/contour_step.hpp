@@ -41,10 +41,19 @@ struct StepGuide {
   double weight = 0.0;
 };
 
+// A motion prediction made outside the step (working px): a contour carried along by the one it follows.
+// `support` stands in for the motion fit's support in the confidence, in [0, 1].
+struct GivenMotion {
+  Points points;
+  double support = 1.0;
+};
+
 // Tracks the run's contour from `from` (its current frame) to `to` and moves the run there. `corners`: the
-// run's motion_corners in `from`, when computed beforehand. With a `guide`, the motion prediction is first
-// moved towards it by its weight (point by point), then refined in `to` as usual.
+// run's motion_corners in `from`, when computed beforehand. With `given`, that is the motion prediction (the
+// run's own is not made). With a `guide`, the motion prediction is first moved towards it by its weight
+// (point by point), then refined in `to` as usual.
 TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to,
-                      const std::vector<cv::Point2f>* corners = nullptr, const StepGuide* guide = nullptr);
+                      const std::vector<cv::Point2f>* corners = nullptr, const StepGuide* guide = nullptr,
+                      const GivenMotion* given = nullptr);
 
 }  // namespace cmocap

@@ -1,7 +1,8 @@
 #pragma once
 // Tracking several contours of one clip together: each frame's shared work (grey frame, pyramids, edge and
 // corner maps) is done once for all of them and their steps run in parallel (cv::getNumThreads() threads).
-// Every contour keeps its own settings and gets exactly the result it would get tracked alone.
+// Every contour keeps its own settings and gets exactly the result it would get tracked alone, unless it
+// follows another (`follow`): then its motion prediction is the motion of that one (Leg::follow, sweep.hpp).
 
 #include <map>
 #include <memory>
@@ -25,6 +26,7 @@ class FrameTracker {
     Points points;  // at the start frame
     bool closed = true;
     TrackSettings settings;
+    int follow = -1;  // the index of the contour this one follows, or -1
   };
   // Throws OutOfRange for frames outside the clip, InvalidArgument for no or bad contours.
   FrameTracker(FrameProvider& frames, int start, int end, std::vector<Contour> contours);
@@ -56,11 +58,16 @@ struct ContourTrack {
   std::map<int, Points> keys;  // user key contours inside the range
   bool closed = true;
   TrackSettings settings;
+  // The index of the contour this one follows, or -1. It is carried along by that one's motion in the frames
+  // both track in the same direction (also while tracking back from keys, when both have keys); elsewhere
+  // it is tracked on its own. The followed contour must not follow another.
+  int follow = -1;
 };
 
 // track_range for several contours at once (each may have its own range, keys and settings), sharing
-// per-frame work: result k equals track_range of contour k alone. Throws as track_range, before any work;
-// `progress` as track_range's (`done` counts every contour's frames).
+// per-frame work: result k equals track_range of contour k alone, unless it follows another. Throws as
+// track_range, and InvalidArgument for a bad `follow`, before any work; `progress` as track_range's (`done`
+// counts every contour's frames).
 std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
                                                       const TrackProgress& progress = {});
 

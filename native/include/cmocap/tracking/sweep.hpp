@@ -5,7 +5,8 @@
 // While the contours step, the next frame is loaded (and its pyramids built) as one more task, and each
 // contour picks its corners for the next step where it arrived: with two threads the frame-level work then
 // runs beside the contours' steps instead of before them.
-// Each contour's result is exactly what it would be tracked alone. Contours are tracked on frames at their
+// Each contour's result is exactly what it would be tracked alone, except a follower's (Leg::follow): it is
+// stepped after the others, carried along by the contour it follows. Contours are tracked on frames at their
 // working scale (settings.working_size): the frame work is shared by the contours of one scale, and their
 // points are converted to and from the clip's pixels here.
 
@@ -19,13 +20,17 @@ namespace cmocap {
 
 // One contour's part of a sweep: tracked from frame `first` to `last` (in the sweep's direction),
 // restarted from its anchors (first is one) wherever it passes them, and guided where it has guides
-// (points in clip pixels; StepGuide, contour_step.hpp).
+// (points in clip pixels; StepGuide, contour_step.hpp). A leg that follows another (`follow`, its index in
+// the sweep's legs; that one must not follow a third) takes that one's motion (carried_along) as its motion
+// prediction in every step both make, then is refined on its own: a piece of an outline rides on the whole
+// outline, whose colour models hold it where the piece's own motion fit would slip.
 struct Leg {
   int first = 0, last = 0;
   std::map<int, Points> anchors;
   bool closed = true;
   TrackSettings settings;
   std::map<int, StepGuide> guides;
+  int follow = -1;
 };
 
 class Sweep {
@@ -46,6 +51,8 @@ class Sweep {
 
  private:
   bool covers(const Leg& leg, int frame) const;  // first <= frame <= last in the direction
+  // Leg i is carried along by the leg it follows in the step into `to` (both are tracked from the frame before).
+  bool carried(size_t i, int to) const;
   // Orders legs by the box of their current points (working px: a step's cost, roughly), largest first.
   void largest_first(std::vector<size_t>& legs) const;
   SharedFrames& frames_of(size_t i) { return shared_.at(scale_[i]); }
