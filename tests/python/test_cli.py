@@ -124,6 +124,23 @@ def test_track_follows_the_square_and_writes_every_frame_of_each_range(moving_sq
     assert result.frame_size == (80, 60)
 
 
+def test_track_carries_a_follower_with_the_contour_it_follows(moving_square, tmp_path, capsys):
+    top = np.array([[22.0, 19.5], [30.0, 19.5], [38.0, 19.5]])  # the square's top edge at frame 0
+    shot = cf.ContourFile([cf.Contour("body", True, {}, keys={0: SQUARE}),
+                           cf.Contour("top", False, {}, keys={0: top}, follow="body")])
+    contours, out = tmp_path / "in.json", tmp_path / "out.json"
+    cf.save(shot, contours)
+    assert cli.main(["track", "--video", str(moving_square), "--contours", str(contours), "--out", str(out)]) == 0
+    result = cf.load(out)
+    assert result.contour("top").follow == "body"
+    for frame, tracked in result.contour("top").tracked.items():
+        np.testing.assert_allclose(tracked.points, top + [frame, 0.0], atol=0.75, err_msg=f"frame {frame}")
+    # Tracked without the contour it follows: on its own, said so.
+    assert cli.main(["track", "--video", str(moving_square), "--contours", str(contours), "--out", str(out),
+                     "--contour", "top"]) == 0
+    assert "top: follows 'body', which is not being tracked: tracked on its own" in capsys.readouterr().err
+
+
 def test_track_backward_with_chosen_contour_and_video_from_the_file(moving_square, tmp_path):
     contours = _shot(tmp_path, video=os.path.relpath(moving_square, tmp_path))
     status = cli.main(["track", "--contours", str(contours), "--out", str(contours), "--contour", "body",

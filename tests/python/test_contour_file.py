@@ -14,7 +14,7 @@ def _example():
     body = cf.Contour("body", closed=True, settings={"snake": {"elasticity": 0.1}, "motion": "lk"},
                       keys={0: square, 20: square + 5.0})
     body.tracked = {f: cf.TrackedFrame(square + f * 0.25, 1.0 - f / 100, (1,) if f == 3 else ()) for f in range(21)}
-    leg = cf.Contour("front leg", closed=False, keys={4: np.array([[1.0, 2.0], [3.0, 4.0]])})
+    leg = cf.Contour("front leg", closed=False, keys={4: np.array([[1.0, 2.0], [3.0, 4.0]])}, follow="body")
     return cf.ContourFile([body, leg], video="clip.mp4", frame_size=(320, 240))
 
 
@@ -26,8 +26,8 @@ def _same(a, b):
     assert (a.video, a.frame_size) == (b.video, b.frame_size)
     assert [c.name for c in a.contours] == [c.name for c in b.contours]
     for x, y in zip(a.contours, b.contours):
-        assert (x.closed, x.settings, sorted(x.keys), sorted(x.tracked)) == (y.closed, y.settings, sorted(y.keys),
-                                                                             sorted(y.tracked))
+        assert (x.closed, x.settings, x.follow, sorted(x.keys), sorted(x.tracked)) == (
+            y.closed, y.settings, y.follow, sorted(y.keys), sorted(y.tracked))
         for f in x.keys:
             np.testing.assert_array_equal(x.keys[f], y.keys[f])
         for f in x.tracked:
@@ -58,6 +58,7 @@ def test_saved_file_has_the_documented_layout(tmp_path):
     assert (data["format"], data["version"], data["video"], data["frame_size"]) == (cf.FORMAT, 1, "clip.mp4", [320, 240])
     body = data["contours"][0]
     assert set(body) == {"name", "closed", "settings", "keys", "tracked"}
+    assert data["contours"][1]["follow"] == "body"
     assert body["keys"][1] == {"frame": 20, "points": [[15.0, 15.0], [35.5, 15.0], [35.5, 35.25], [15.0, 35.25]]}
     assert body["tracked"][3]["outside"] == [1] and "outside" not in body["tracked"][4]
     assert body["tracked"][2]["confidence"] == pytest.approx(0.98)
@@ -105,6 +106,10 @@ BAD = [
     (_set(["contours", 0, "tracked", 5, "outside"], [9]), "outside must be a list of point indices in 0..3"),
     (_set(["contours", 0, "tracked", 5, "colour"], "red"), "tracked[5]: unknown field(s) colour"),
     (lambda d: d["contours"][0]["tracked"][5].pop("confidence"), "tracked[5]: missing field(s) confidence"),
+    (_set(["contours", 1, "follow"], "tail"), "contours[1] 'front leg': follows 'tail', which is not a contour"),
+    (_set(["contours", 1, "follow"], "front leg"), "contours[1] 'front leg': follows itself"),
+    (_set(["contours", 1, "follow"], 3), "follow must be the name of another contour"),
+    (_set(["contours", 0, "follow"], "front leg"), "follows 'front leg', which itself follows 'body'"),
 ]
 
 

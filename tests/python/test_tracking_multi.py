@@ -107,3 +107,42 @@ def test_bad_input_raises_and_changes_nothing():
         tracker.set_points(0, np.array([[0.0, np.inf], [1, 1], [2, 0]]))
     np.testing.assert_array_equal(tracker.points(0), square_points(0))
     assert tracker.frame == 0
+
+
+def top_edge(t, n=6):
+    """The moving square's top edge at frame t, as an open contour."""
+    x, y = 40 + 2.0 * t, 30 + 1.0 * t
+    return cmocap.resample_contour(np.array([[x + 5, y], [x + 34, y]]), n, closed=False)
+
+
+def test_a_follower_rides_on_the_contour_it_follows_with_and_without_keys():
+    frames = cmocap.InMemoryFrames(square_scene())
+    square = dict(points=square_points(0), start_frame=0, end_frame=5)
+    edge = dict(points=top_edge(0), start_frame=0, end_frame=5, closed=False, follow=0)
+    for keyed in (False, True):
+        if keyed:  # keys on both: the legs back from the keys are carried too
+            square = dict(square, keys={4: square_points(4)})
+            edge = dict(edge, keys={3: top_edge(3)})
+        whole, piece = cmocap.track_contours(frames, [square, edge])
+        for t in range(6):
+            np.testing.assert_allclose(piece[0][t], top_edge(t), atol=1.5, err_msg=f"keys {keyed}, frame {t}")
+        if keyed:
+            np.testing.assert_array_equal(piece[0][3], top_edge(3))  # its own key, as given
+    tracker = cmocap.FrameTracker(frames, 0, 5, [dict(points=top_edge(0), closed=False, follow=1),
+                                                 dict(points=square_points(0))])
+    while not tracker.done:
+        tracker.advance()
+    np.testing.assert_allclose(tracker.points(0), top_edge(5), atol=1.5)
+
+
+def test_a_bad_follow_raises():
+    frames = cmocap.InMemoryFrames(square_scene())
+    good = dict(points=square_points(0), start_frame=0, end_frame=5)
+    for follow, error in ((1, ValueError), (0, ValueError), (-1, ValueError), ("0", TypeError), (True, TypeError)):
+        with pytest.raises(error, match="follow"):
+            cmocap.track_contours(frames, [dict(good, follow=follow)])
+    with pytest.raises(ValueError, match="follows contour 1, which itself follows"):
+        cmocap.track_contours(frames, [good, dict(good, follow=0), dict(good, follow=1)])
+    with pytest.raises(ValueError, match="follow"):
+        cmocap.FrameTracker(frames, 0, 5, [dict(points=square_points(0), follow=3)])
+    assert len(cmocap.track_contours(frames, [dict(good, follow=None)])) == 1

@@ -7,13 +7,15 @@ active_contour on the same contour and frame. Also how the cost grows with point
 
 The 10 contours (the outline scaled 0.6...1, all closed: the costliest kind) are tracked together with
 cmocap.track_contours (per-frame work shared), on 1 and on 2 threads; the row "1 outline + 9 open" tracks
-the outline and nine open pieces of it instead (the kind of contours the paper draws); decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
+the outline and nine open pieces of it instead (the kind of contours the paper draws), and "1 outline + 9
+following" the same with each piece following the outline (track_contours' "follow": the pieces take the
+outline's motion instead of fitting their own); decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
 the slow reference of one track_contour call per contour. The row "default, LK 21/30/400" is the default
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
 tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
-bench_tracking_davis.py). Then decoding and the defaults (the ten outlines, then the outline with nine open
-pieces) alternate --pairs times (each ratio from two runs a second apart; the median is the figure to quote on
+bench_tracking_davis.py). Then decoding and the defaults (the ten outlines, the outline with nine open
+pieces, and the same pieces following the outline) alternate --pairs times (each ratio from two runs a second apart; the median is the figure to quote on
 a shared machine, where single runs move by 20-40 %), with a check of how much of its second core the host
 gives before and after them.
 
@@ -92,23 +94,25 @@ def contours(outline, count, points):
     return [centre + (base - centre) * (0.6 + 0.4 * k / max(count - 1, 1)) for k in range(count)]
 
 
-def outline_and_pieces(outline, pieces, points):
+def outline_and_pieces(outline, pieces, points, follow=False):
     """The outline as one closed contour and `pieces` open contours along it, `points` points each (the kind
-    of contours the paper draws: an outline, and the edges of legs, back and neck)."""
+    of contours the paper draws: an outline, and the edges of legs, back and neck); with `follow` the pieces
+    follow the outline (contour 0)."""
     ring = cmocap.resample_contour(outline, pieces * points, closed=True)
-    return [(cmocap.resample_contour(outline, points, closed=True), True)] + [
-        (ring[k * points:(k + 1) * points], False) for k in range(pieces)]
+    return [(cmocap.resample_contour(outline, points, closed=True), True, None)] + [
+        (ring[k * points:(k + 1) * points], False, 0 if follow else None) for k in range(pieces)]
 
 
 def track_seconds_per_frame(provider, starts, settings, frames, together=True):
-    """Seconds per frame tracking `starts` (closed contours, or (points, closed) pairs) over `frames` frames."""
-    starts = [s if isinstance(s, tuple) else (s, True) for s in starts]
+    """Seconds per frame tracking `starts` (closed contours, or (points, closed, follow) triples) over `frames`
+    frames."""
+    starts = [s if isinstance(s, tuple) else (s, True, None) for s in starts]
     t0 = time.perf_counter()
     if together:
         cmocap.track_contours(provider, [dict(points=p, start_frame=0, end_frame=frames - 1, closed=c,
-                                              settings=settings) for p, c in starts])
+                                              settings=settings, follow=f) for p, c, f in starts])
     else:
-        for p, c in starts:
+        for p, c, _ in starts:
             cmocap.track_contour(provider, 0, p, frames - 1, closed=c, settings=settings)
     return (time.perf_counter() - t0) / (frames - 1)
 
@@ -165,6 +169,7 @@ def main():
     provider = cmocap.InMemoryFrames(frames)
     starts = contours(outline, 10, 50)
     mixed = outline_and_pieces(outline, 9, 50)
+    following = outline_and_pieces(outline, 9, 50, follow=True)
     cores = len(ALL_CORES)
     print(f"1920x1080, {args.frames} frames, 10 contours x 50 points, ms per frame (ratio to decoding)")
     results = {}
@@ -178,18 +183,19 @@ def main():
                 t = track_seconds_per_frame(provider, starts, s, args.frames)
                 results[(name, threads)] = t
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
-            t = track_seconds_per_frame(provider, mixed, default, args.frames)
-            print(f"  track_contours, {'default, 1 outline + 9 open':31s}: {1e3 * t:7.1f} ms/frame, "
-                  f"ratio to decoding {t / decode:5.2f}")
+            for name, starts_of in (("default, 1 outline + 9 open", mixed), ("default, 1 outline + 9 following", following)):
+                t = track_seconds_per_frame(provider, starts_of, default, args.frames)
+                print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
-            decodes, tracks, mixed_tracks = [], [], []
+            decodes, tracks, mixed_tracks, following_tracks = [], [], [], []
             gain_before = two_thread_gain() if threads == 2 and args.pairs else None
             use_cores(threads)
             for _ in range(args.pairs):
                 decodes.append(decode_seconds_per_frame(clip)[0])
                 tracks.append(track_seconds_per_frame(provider, starts, default, args.frames))
                 mixed_tracks.append(track_seconds_per_frame(provider, mixed, default, args.frames))
+                following_tracks.append(track_seconds_per_frame(provider, following, default, args.frames))
             if gain_before is not None:
                 print(f"  host check: a blur on 2 threads runs {gain_before:.2f}x / {two_thread_gain():.2f}x as fast as "
                       "on 1 before / after the pairs (2.00: the host gives both cores)")
@@ -202,6 +208,9 @@ def main():
                 mixed_ratios = [t / d for t, d in zip(mixed_tracks, decodes)]
                 print(f"  1 outline + 9 open against the same decoding: {ratios_text(mixed_ratios)} "
                       f"(median track {1e3 * statistics.median(mixed_tracks):.1f} ms/frame)")
+                following_ratios = [t / d for t, d in zip(following_tracks, decodes)]
+                print(f"  1 outline + 9 following against the same decoding: {ratios_text(following_ratios)} "
+                      f"(median track {1e3 * statistics.median(following_tracks):.1f} ms/frame)")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)

@@ -113,6 +113,20 @@ def _track_job(cmocap, frames, contour, start, end):
                 settings=_tracker_settings(cmocap, contour.settings, where))
 
 
+def _link_followers(chosen, jobs):
+    """Each job's follow as the index of the followed contour's job; a contour whose followed contour is not
+    being tracked is tracked on its own (said on stderr)."""
+    index = {c.name: i for i, c in enumerate(chosen)}
+    for contour, job in zip(chosen, jobs):
+        if contour.follow is None:
+            continue
+        if contour.follow in index:
+            job["follow"] = index[contour.follow]
+        else:
+            print(f"{contour.name}: follows {contour.follow!r}, which is not being tracked: tracked on its own",
+                  file=sys.stderr)
+
+
 def _store(contour, job, result):
     """Stores the tracked frames (all of the job's range, or its first ones when tracking was stopped);
     returns how many there were and how many the range has."""
@@ -166,6 +180,7 @@ def run_track(args, cmocap):
     frames = _open_frames(cmocap, _video_path(args, shot), args.cache_mb)
     # All contours in one call: each frame is decoded and prepared once for all of them.
     jobs = [_track_job(cmocap, frames, contour, args.start, args.end) for contour in chosen]
+    _link_followers(chosen, jobs)
     # (Each job was checked above, naming its contour; the tracker's own checks name it by its place.)
     progress = _Progress()
     interrupt = signal.signal(signal.SIGINT, progress.stop)  # the command line runs in the main thread

@@ -30,13 +30,16 @@ class TrackedFrame:
 @dataclass(eq=False)
 class Contour:
     """One tracked feature. keys: {frame: (N, 2) points} drawn or corrected by the user; tracked:
-    {frame: TrackedFrame}. settings is the tracker's settings as a plain dict, kept as it is."""
+    {frame: TrackedFrame}. settings is the tracker's settings as a plain dict, kept as it is. follow: the
+    name of the contour whose motion carries this one while both are tracked (a piece of an outline
+    following the whole outline), or None."""
 
     name: str
     closed: bool = True
     settings: dict = field(default_factory=dict)
     keys: dict = field(default_factory=dict)
     tracked: dict = field(default_factory=dict)
+    follow: str = None
 
     @property
     def point_count(self):
@@ -128,7 +131,7 @@ def _outside(value, where, count):
 
 
 def _contour_from_dict(data, where):
-    _check_fields(data, where, ("name", "closed", "keys"), ("settings", "tracked"))
+    _check_fields(data, where, ("name", "closed", "keys"), ("settings", "tracked", "follow"))
     name = data["name"]
     if not isinstance(name, str) or not name.strip():
         _fail(where, f"name must be a non-empty string, got {name!r}")
@@ -139,7 +142,10 @@ def _contour_from_dict(data, where):
     settings = data.get("settings", {})
     if not isinstance(settings, dict):
         _fail(where, f"settings must be a JSON object, got {type(settings).__name__}")
-    contour = Contour(name, closed, settings)
+    follow = data.get("follow")
+    if follow is not None and (not isinstance(follow, str) or not follow.strip()):
+        _fail(where, f"follow must be the name of another contour, got {follow!r}")
+    contour = Contour(name, closed, settings, follow=follow)
     for section in ("keys", "tracked"):
         entries = data.get(section, [])
         if not isinstance(entries, list):
@@ -202,7 +208,24 @@ def from_dict(data):
     duplicates = sorted({n for n in names if names.count(n) > 1})
     if duplicates:
         _fail("contour file", f"contour names must be unique, repeated: {', '.join(duplicates)}")
+    _check_follows(contours)
     return ContourFile(contours, video, size)
+
+
+def _check_follows(contours):
+    """Each follow names another contour of the file, and that one follows none."""
+    by_name = {c.name: c for c in contours}
+    for i, c in enumerate(contours):
+        if c.follow is None:
+            continue
+        where = f"contours[{i}] {c.name!r}"
+        if c.follow == c.name:
+            _fail(where, "follows itself")
+        if c.follow not in by_name:
+            _fail(where, f"follows {c.follow!r}, which is not a contour of this file")
+        if by_name[c.follow].follow is not None:
+            _fail(where, f"follows {c.follow!r}, which itself follows {by_name[c.follow].follow!r}: "
+                         "a followed contour must be tracked on its own")
 
 
 def load(path):
@@ -238,13 +261,12 @@ def to_dict(contour_file):
             if len(t.outside):
                 entry["outside"] = [int(i) for i in t.outside]
             tracked.append(entry)
-        contours.append({
-            "name": c.name,
-            "closed": bool(c.closed),
-            "settings": c.settings,
-            "keys": [{"frame": int(f), "points": _points_list(c.keys[f])} for f in sorted(c.keys)],
-            "tracked": tracked,
-        })
+        entry = {"name": c.name, "closed": bool(c.closed), "settings": c.settings}
+        if c.follow is not None:
+            entry["follow"] = c.follow
+        entry["keys"] = [{"frame": int(f), "points": _points_list(c.keys[f])} for f in sorted(c.keys)]
+        entry["tracked"] = tracked
+        contours.append(entry)
     data = {"format": FORMAT, "version": VERSION}
     if contour_file.video is not None:
         data["video"] = contour_file.video

@@ -1,0 +1,175 @@
+// A contour that follows another is carried along by that one's motion: carried_along on known motions, an
+// open arc of a turning disc's rim riding on the disc's outline over a background moving the other way,
+// the interactive tracker giving what track_contours gives, and bad `follow` indices.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cmocap/contours/propagate.hpp"
+#include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/frame_tracker.hpp"
+#include "tracking_scenes.hpp"
+
+using cmocap::Points;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The points of `contour` each moved by `motion`.
+template <typename Motion>
+Points moved(const Points& contour, Motion motion) {
+  Points out;
+  for (const auto& p : contour) out.push_back(motion(p));
+  return out;
+}
+
+// A textured disc turning and moving right over a textured background moving left: the texture next to
+// the rim on the outside moves against the disc.
+struct CounterScene {
+  cv::Size size{260, 200};
+  double radius = 45.0;
+  double spin = 3.0 * kPi / 180.0;  // rad per frame
+  glm::dvec2 centre(int t) const { return {100.0 + 2.0 * t, 100.0}; }
+
+  cv::Mat frame(int t, const cv::Mat& background, const cv::Mat& skin) const {
+    cv::Mat ground;
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -3.0 * t, 0, 1, 0);
+    cv::warpAffine(background, ground, shift, size, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    cv::Mat turn = cv::getRotationMatrix2D(cv::Point2f(100.0F, 100.0F), -spin * t * 180.0 / kPi, 1.0);
+    turn.at<double>(0, 2) += centre(t).x - 100.0;
+    cv::Mat disc;
+    cv::warpAffine(skin, disc, turn, size, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    return tracking_scenes::paint_disc(ground, disc, centre(t).x, centre(t).y, radius);
+  }
+
+  std::vector<cv::Mat> frames(int count) const {
+    const cv::Mat background = tracking_scenes::texture(size, {170, 160, 60}, 60.0, 11);
+    const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 12);
+    std::vector<cv::Mat> out;
+    for (int t = 0; t < count; ++t) out.push_back(frame(t, background, skin));
+    return out;
+  }
+
+  // The open arc over the disc's top from angle a0 to a1 (image angles: y down), n points, at frame 0.
+  Points arc(double a0, double a1, int n) const {
+    Points out;
+    for (int i = 0; i < n; ++i) {
+      const double a = a0 + (a1 - a0) * i / (n - 1);
+      out.push_back(centre(0) + radius * glm::dvec2(std::cos(a), std::sin(a)));
+    }
+    return out;
+  }
+};
+
+double worst_off_rim(const Points& points, glm::dvec2 centre, double radius) {
+  double worst = 0.0;
+  for (const auto& p : points) worst = std::max(worst, std::abs(glm::distance(p, centre) - radius));
+  return worst;
+}
+
+}  // namespace
+
+TEST(CarriedAlong, ATranslationCarriesEveryPointExactly) {
+  const Points outline = tracking_scenes::circle({50, 60}, 20, 32);
+  const auto shift = [](glm::dvec2 p) { return p + glm::dvec2(3.5, -2.0); };
+  const Points points{{50, 40}, {55, 60}, {200, -30}};  // on the outline, inside, far away
+  const Points carried = cmocap::carried_along(outline, moved(outline, shift), points);
+  for (size_t k = 0; k < points.size(); ++k) {
+    EXPECT_NEAR(carried[k].x, shift(points[k]).x, 1e-9);
+    EXPECT_NEAR(carried[k].y, shift(points[k]).y, 1e-9);
+  }
+}
+
+TEST(CarriedAlong, PointsOnATurningAndGrowingOutlineStayOnIt) {
+  const glm::dvec2 c(100, 80);
+  const double r = 50.0, turn = 0.2, grow = 1.1;
+  const auto motion = [&](glm::dvec2 p) {
+    const glm::dvec2 d = p - c;
+    return c + grow * glm::dvec2(std::cos(turn) * d.x - std::sin(turn) * d.y, std::sin(turn) * d.x + std::cos(turn) * d.y);
+  };
+  const Points outline = tracking_scenes::circle(c, r, 48);
+  // Points on the outline between its points: each goes where the motion takes it, to a small part of a px.
+  Points between;
+  for (int k = 0; k < 10; ++k) between.push_back(c + r * glm::dvec2(std::cos(0.37 * k + 0.05), std::sin(0.37 * k + 0.05)));
+  const Points carried = cmocap::carried_along(outline, moved(outline, motion), between);
+  for (size_t k = 0; k < between.size(); ++k) EXPECT_LT(glm::distance(carried[k], motion(between[k])), 0.1) << k;
+}
+
+TEST(CarriedAlong, RejectsAnEmptyOrMismatchedContour) {
+  const Points outline = tracking_scenes::circle({50, 60}, 20, 12);
+  EXPECT_THROW(cmocap::carried_along({}, {}, {{1, 2}}), cmocap::InvalidArgument);
+  EXPECT_THROW(cmocap::carried_along(outline, Points(outline.begin(), outline.end() - 1), {{1, 2}}),
+               cmocap::InvalidArgument);
+}
+
+TEST(TrackingFollow, AnArcOfTheRimRidesOnTheDiscOutlineAndTurnsWithIt) {
+  const CounterScene scene;
+  const int count = 10;
+  cmocap::InMemoryFrames frames(scene.frames(count));
+  const Points outline = tracking_scenes::circle(scene.centre(0), scene.radius, 48);
+  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  // As in TrackingSynthetic's disc: sub-pixel settings for the outline; no snake (the texture has edges of
+  // its own: this measures the motion).
+  cmocap::TrackSettings fine;
+  fine.lk_window = 11;
+  fine.segment_tolerance = 1.0;
+  fine.snake = false;
+  cmocap::TrackSettings open;
+  open.snake = false;
+  const cmocap::ContourTrack whole{0, count - 1, outline, {}, true, fine};
+  cmocap::ContourTrack piece{0, count - 1, arc, {}, false, open};
+
+  piece.follow = 0;
+  const auto together = cmocap::track_contours(frames, {whole, piece});
+  for (const auto& f : together[1]) EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.0) << f.frame;
+  // No sliding along the rim: the arc's points turn with the disc.
+  for (size_t i : {size_t{0}, size_t{10}, arc.size() - 1}) {
+    const glm::dvec2 d0 = arc[i] - scene.centre(0), d = together[1].back().points[i] - scene.centre(count - 1);
+    const double turned = std::remainder(std::atan2(d.y, d.x) - std::atan2(d0.y, d0.x), 2.0 * kPi);
+    EXPECT_NEAR(turned, scene.spin * (count - 1), 2.0 / scene.radius) << "point " << i;
+  }
+
+  // On its own the arc's motion fit reads the background moving the other way too, and slips off the rim.
+  piece.follow = -1;
+  const auto alone = cmocap::track_contours(frames, {piece})[0];
+  EXPECT_GT(worst_off_rim(alone.back().points, scene.centre(count - 1), scene.radius), 10.0);
+}
+
+TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {
+  const CounterScene scene;
+  const int count = 6;
+  cmocap::InMemoryFrames frames(scene.frames(count));
+  const Points outline = tracking_scenes::circle(scene.centre(0), scene.radius, 48);
+  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  cmocap::ContourTrack piece{0, count - 1, arc, {}, false, {}};
+  piece.follow = 1;  // the followed contour may come after its follower
+  const auto ranged = cmocap::track_contours(frames, {piece, cmocap::ContourTrack{0, count - 1, outline, {}, true, {}}});
+  cmocap::FrameTracker tracker(frames, 0, count - 1, {{arc, false, {}, 1}, {outline, true, {}}});
+  for (int f = 1; f < count; ++f) {
+    const auto step = tracker.advance();
+    for (size_t k = 0; k < 2; ++k)
+      for (size_t i = 0; i < step[k].points.size(); ++i) {
+        EXPECT_EQ(step[k].points[i].x, ranged[k][static_cast<size_t>(f)].points[i].x) << k << " " << f << " " << i;
+        EXPECT_EQ(step[k].points[i].y, ranged[k][static_cast<size_t>(f)].points[i].y) << k << " " << f << " " << i;
+      }
+  }
+}
+
+TEST(TrackingFollow, BadFollowIndicesAreRejectedBeforeAnyWork) {
+  const CounterScene scene;
+  cmocap::InMemoryFrames frames(scene.frames(2));
+  const Points outline = tracking_scenes::circle(scene.centre(0), scene.radius, 24);
+  const auto contour = [&](int follow) {
+    cmocap::ContourTrack c{0, 1, outline, {}, true, {}};
+    c.follow = follow;
+    return c;
+  };
+  EXPECT_THROW(cmocap::track_contours(frames, {contour(-1), contour(2)}), cmocap::InvalidArgument);  // no such contour
+  EXPECT_THROW(cmocap::track_contours(frames, {contour(0)}), cmocap::InvalidArgument);               // itself
+  EXPECT_THROW(cmocap::track_contours(frames, {contour(-1), contour(0), contour(1)}), cmocap::InvalidArgument);  // a chain
+  EXPECT_THROW(cmocap::FrameTracker(frames, 0, 1, {{outline, true, {}, 1}}), cmocap::InvalidArgument);
+  EXPECT_NO_THROW(cmocap::track_contours(frames, {contour(-1), contour(0), contour(0)}));  // two followers of one
+}
