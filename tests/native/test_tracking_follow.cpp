@@ -132,6 +132,14 @@ TEST(TrackingFollow, AnArcOfTheRimRidesOnTheDiscOutlineAndTurnsWithIt) {
     EXPECT_NEAR(turned, scene.spin * (count - 1), 2.0 / scene.radius) << "point " << i;
   }
 
+  // The followed contour is tracked as it is alone.
+  const auto whole_alone = cmocap::track_contours(frames, {whole})[0];
+  for (size_t f = 0; f < whole_alone.size(); ++f)
+    for (size_t i = 0; i < outline.size(); ++i) {
+      EXPECT_EQ(together[0][f].points[i].x, whole_alone[f].points[i].x);
+      EXPECT_EQ(together[0][f].points[i].y, whole_alone[f].points[i].y);
+    }
+
   // On its own the arc's motion fit reads the background moving the other way too, and slips off the rim.
   piece.follow = -1;
   const auto alone = cmocap::track_contours(frames, {piece})[0];

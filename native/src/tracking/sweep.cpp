@@ -188,7 +188,10 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
   std::vector<size_t> leading, following;
   for (size_t i : active) (carried(i, to) ? following : leading).push_back(i);
   std::map<size_t, Points> followed_before;  // clip px, at `from`
-  for (size_t i : following) followed_before.try_emplace(static_cast<size_t>(legs_[i].follow), points(legs_[i].follow));
+  for (size_t i : following) {
+    const auto parent = static_cast<size_t>(legs_[i].follow);
+    followed_before.try_emplace(parent, points(parent));
+  }
   const auto step = [&](size_t i) {
     const auto [a, b] = frames.at(scale_[i]);
     const auto anchor = legs_[i].anchors.find(to);
