@@ -1,6 +1,7 @@
 // A contour that follows another is carried along by that one's motion: carried_along on known motions, an
-// open arc of a turning disc's rim riding on the disc's outline over a background moving the other way,
-// the interactive tracker giving what track_contours gives, and bad `follow` indices.
+// open arc of a turning disc's rim riding on the disc's outline over a background moving the other way (with
+// keys of its own, tracked backwards), the interactive tracker giving what track_contours gives, and bad
+// `follow` indices.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -144,6 +145,39 @@ TEST(TrackingFollow, AnArcOfTheRimRidesOnTheDiscOutlineAndTurnsWithIt) {
   piece.follow = -1;
   const auto alone = cmocap::track_contours(frames, {piece})[0];
   EXPECT_GT(worst_off_rim(alone.back().points, scene.centre(count - 1), scene.radius), 10.0);
+}
+
+TEST(TrackingFollow, AFollowerWithKeysOrTrackedBackIsCarriedByTheFollowedContoursFrames) {
+  // Keys on the arc only (its legs back from them have no leg of the outline to follow), or the arc tracked
+  // backwards while the outline goes forwards: it is carried by the outline's final frames instead.
+  const CounterScene scene;
+  const int count = 10;
+  cmocap::InMemoryFrames frames(scene.frames(count));
+  cmocap::TrackSettings fine;
+  fine.lk_window = 11;
+  fine.segment_tolerance = 1.0;
+  fine.snake = false;
+  cmocap::TrackSettings open;
+  open.snake = false;
+  const cmocap::ContourTrack whole{0, count - 1, tracking_scenes::circle(scene.centre(0), scene.radius, 48), {}, true, fine};
+  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  const auto arc_at = [&](int t) {
+    return moved(arc, [&](glm::dvec2 p) {
+      const glm::dvec2 d = p - scene.centre(0);
+      const double a = scene.spin * t;
+      return scene.centre(t) + glm::dvec2(std::cos(a) * d.x - std::sin(a) * d.y, std::sin(a) * d.x + std::cos(a) * d.y);
+    });
+  };
+  cmocap::ContourTrack keyed{0, count - 1, arc, {{5, arc_at(5)}, {9, arc_at(9)}}, false, open};
+  keyed.follow = 0;
+  cmocap::ContourTrack backwards{count - 1, 0, arc_at(count - 1), {}, false, open};
+  backwards.follow = 0;
+  const auto together = cmocap::track_contours(frames, {whole, keyed, backwards});
+  for (size_t k : {size_t{1}, size_t{2}})
+    for (const auto& f : together[k])
+      EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.0) << "contour " << k << " frame " << f.frame;
+  EXPECT_EQ(together[1][5].points[3].x, arc_at(5)[3].x);  // a key, as given
+  EXPECT_EQ(together[2].back().frame, 0);
 }
 
 TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {

@@ -91,6 +91,82 @@ bool run_sweep(FrameProvider& frames, int dir, std::vector<Leg> legs, std::vecto
   return true;
 }
 
+// A contour's anchors (its start and keys) and their frames in tracking order.
+struct ContourPlan {
+  std::map<int, Points> anchors;
+  std::vector<int> keys;
+};
+
+ContourPlan plan(const ContourTrack& c) {
+  ContourPlan p;
+  p.anchors = {{c.start, c.points}};
+  for (const auto& [frame, key] : c.keys)
+    if (frame != c.start) p.anchors.emplace(frame, key);
+  for (const auto& a : p.anchors) p.keys.push_back(a.first);
+  if (direction(c) < 0) std::reverse(p.keys.begin(), p.keys.end());
+  return p;
+}
+
+// A contour's frames tracked so far (its start and what its leg forward reached), by frame.
+std::map<int, TrackedFrame> final_frames(const ContourTrack& c, LegResults& forward) {
+  std::map<int, TrackedFrame> out{{c.start, {c.start, c.points, 1.0, {}}}};
+  const int dir = direction(c);
+  for (int f = c.start + dir, n_done = 0; n_done < forward.reached; f += dir, ++n_done) out.emplace(f, forward.at(f));
+  return out;
+}
+
+// Tracks the contours `chosen`. Each contour with keys: first a leg back from its last key to its start, then
+// the leg forward from its start through every key to its end. Between two keys the leg forward is guided by
+// the leg back: each step's prediction is moved towards where the leg back had the contour, by closeness in
+// time to the later key, and then refined in that frame. A frame between keys so gets one contour on the
+// boundary, not the average of two (which cuts across wherever they disagree), and one key hands over to the
+// next gradually. Legs of one direction and pass share a sweep; a follower follows the contour it follows
+// there, or is carried by `carriers[k]` (that contour's frames tracked before) when given. Returns false when
+// progress said stop.
+bool track_stage(FrameProvider& frames, const std::vector<ContourTrack>& contours, const std::vector<ContourPlan>& plans,
+                 const std::vector<size_t>& chosen, const std::vector<std::map<int, TrackedFrame>>& carriers,
+                 std::vector<LegResults>& forward, std::vector<LegResults>& backward, const TrackProgress& progress,
+                 long& done, long total) {
+  std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> back, ahead;
+  std::map<int, std::vector<size_t>> back_contours, ahead_contours;  // per sweep, each leg's contour
+  for (size_t k : chosen) {
+    const ContourTrack& c = contours[k];
+    const int dir = direction(c);
+    if (plans[k].keys.size() > 1) {
+      const int last_key = plans[k].keys.back();
+      backward[k].first = last_key;
+      back[-dir].first.push_back({last_key, c.start, plans[k].anchors, c.closed, c.settings, {}, -1, carriers[k]});
+      back[-dir].second.push_back(&backward[k]);
+      back_contours[-dir].push_back(k);
+    }
+  }
+  bool going = true;
+  for (auto& [dir, sweep] : back) follow_in_sweep(sweep.first, back_contours[dir], contours);
+  for (auto& [dir, sweep] : back)
+    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
+  if (!going) return false;  // (stopped while tracking back: not every leg back has results)
+
+  for (size_t k : chosen) {
+    const ContourTrack& c = contours[k];
+    const int dir = direction(c);
+    std::map<int, StepGuide> guides;
+    const std::vector<int>& keys = plans[k].keys;
+    // A pull of 1 / (frames left to the later key + 1) at each step: compounded, the later key's share grows
+    // in proportion to time (a tenth after the first of ten steps, half half way).
+    for (size_t j = 0; j + 1 < keys.size(); ++j)
+      for (int f = keys[j] + dir; f != keys[j + 1]; f += dir)
+        guides[f] = {std::move(backward[k].at(f).points), 1.0 / (std::abs(keys[j + 1] - f) + 1)};
+    forward[k].first = c.start;
+    ahead[dir].first.push_back({c.start, c.end, plans[k].anchors, c.closed, c.settings, std::move(guides), -1, carriers[k]});
+    ahead[dir].second.push_back(&forward[k]);
+    ahead_contours[dir].push_back(k);
+  }
+  for (auto& [dir, sweep] : ahead) follow_in_sweep(sweep.first, ahead_contours[dir], contours);
+  for (auto& [dir, sweep] : ahead)
+    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
+  return going;
+}
+
 }  // namespace
 
 FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vector<Contour> contours)
@@ -103,7 +179,7 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
     check_follow(contours, i, contours[i].follow);
     legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings, {},
-                    contours[i].follow});
+                    contours[i].follow, {}});
   }
   sweep_ = std::make_unique<Sweep>(frames, end >= start ? 1 : -1, std::move(legs));
 }
@@ -139,63 +215,35 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
     check_follow(contours, k, contours[k].follow);
   }
-
-  // Each contour with keys: first a leg back from its last key to its start, then the leg forward from its
-  // start through every key to its end. Between two keys the leg forward is guided by the leg back: each
-  // step's prediction is moved towards where the leg back had the contour, by closeness in time to the later
-  // key, and then refined in that frame. A frame between keys so gets one contour on the boundary, not the
-  // average of two (which cuts across wherever they disagree), and one key hands over to the next gradually.
-  // Legs of one direction and pass share a sweep.
   const size_t n = contours.size();
-  std::vector<LegResults> forward(n), backward(n);
-  std::vector<std::vector<int>> anchor_frames(n);
-  std::vector<std::map<int, Points>> anchors(n);
-  std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> back, ahead;
-  std::map<int, std::vector<size_t>> back_contours, ahead_contours;  // per sweep, each leg's contour
-  for (size_t k = 0; k < n; ++k) {
-    const ContourTrack& c = contours[k];
-    const int dir = direction(c);
-    anchors[k] = {{c.start, c.points}};
-    for (const auto& [frame, key] : c.keys)
-      if (frame != c.start) anchors[k].emplace(frame, key);
-    for (const auto& a : anchors[k]) anchor_frames[k].push_back(a.first);
-    if (dir < 0) std::reverse(anchor_frames[k].begin(), anchor_frames[k].end());
-    if (anchor_frames[k].size() > 1) {
-      const int last_key = anchor_frames[k].back();
-      backward[k].first = last_key;
-      back[-dir].first.push_back({last_key, c.start, anchors[k], c.closed, c.settings, {}});
-      back[-dir].second.push_back(&backward[k]);
-      back_contours[-dir].push_back(k);
-    }
-  }
-  // The total is known before the legs forward are made: they run from every contour's start to its end.
+  std::vector<ContourPlan> plans;
+  for (const ContourTrack& c : contours) plans.push_back(plan(c));
+  // The total is known before any leg is made: the legs back from the last keys, and the legs forward from
+  // every contour's start to its end.
   long total = 0, done = 0;
-  for (const auto& entry : back)
-    for (const Leg& leg : entry.second.first) total += std::abs(leg.last - leg.first);
-  for (const ContourTrack& c : contours) total += std::abs(c.end - c.start);
-  bool going = true;
-  for (auto& [dir, sweep] : back) follow_in_sweep(sweep.first, back_contours[dir], contours);
-  for (auto& [dir, sweep] : back)
-    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
+  for (size_t k = 0; k < n; ++k)
+    total += std::abs(plans[k].keys.back() - contours[k].start) + std::abs(contours[k].end - contours[k].start);
 
-  for (size_t k = 0; k < n && going; ++k) {  // (stopped while tracking back: not every leg back has results)
-    const ContourTrack& c = contours[k];
-    const int dir = direction(c);
-    std::map<int, StepGuide> guides;
-    const std::vector<int>& keys = anchor_frames[k];
-    // A pull of 1 / (frames left to the later key + 1) at each step: compounded, the later key's share grows
-    // in proportion to time (a tenth after the first of ten steps, half half way).
-    for (size_t j = 0; j + 1 < keys.size(); ++j)
-      for (int f = keys[j] + dir; f != keys[j + 1]; f += dir)
-        guides[f] = {std::move(backward[k].at(f).points), 1.0 / (std::abs(keys[j + 1] - f) + 1)};
-    forward[k].first = c.start;
-    ahead[dir].first.push_back({c.start, c.end, anchors[k], c.closed, c.settings, std::move(guides)});
-    ahead[dir].second.push_back(&forward[k]);
-    ahead_contours[dir].push_back(k);
+  // Followers are carried along by the followed contour in the sweeps they share. One that could not be
+  // (another direction, or keys of its own where the followed contour has none, so that its legs back have
+  // nothing to follow) is tracked after the others, carried along by the followed contour's final frames.
+  std::vector<size_t> first, later;
+  for (size_t k = 0; k < n; ++k) {
+    const int parent = contours[k].follow;
+    const bool shares_sweeps = parent < 0 || (direction(contours[k]) == direction(contours[static_cast<size_t>(parent)]) &&
+                                              (plans[k].keys.size() == 1 || plans[static_cast<size_t>(parent)].keys.size() > 1));
+    (shares_sweeps ? first : later).push_back(k);
   }
-  for (auto& [dir, sweep] : ahead) follow_in_sweep(sweep.first, ahead_contours[dir], contours);
-  for (auto& [dir, sweep] : ahead)
-    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
+  std::vector<LegResults> forward(n), backward(n);
+  std::vector<std::map<int, TrackedFrame>> carriers(n);
+  bool going = track_stage(frames, contours, plans, first, carriers, forward, backward, progress, done, total);
+  if (going && !later.empty()) {
+    for (size_t k : later) {
+      const auto parent = static_cast<size_t>(contours[k].follow);
+      carriers[k] = final_frames(contours[parent], forward[parent]);
+    }
+    going = track_stage(frames, contours, plans, later, carriers, forward, backward, progress, done, total);
+  }
 
   std::vector<std::vector<TrackedFrame>> out(n);
   const cv::Size size = frames.frame_size();

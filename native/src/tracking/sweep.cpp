@@ -72,9 +72,13 @@ void Sweep::largest_first(std::vector<size_t>& legs) const {
 }
 
 bool Sweep::carried(size_t i, int to) const {
-  const int parent = legs_[i].follow;
-  return parent >= 0 && covers(legs_[static_cast<size_t>(parent)], to - dir_) &&
-         covers(legs_[static_cast<size_t>(parent)], to) && !legs_[i].anchors.count(to);
+  const Leg& leg = legs_[i];
+  if (leg.anchors.count(to)) return false;
+  if (leg.follow >= 0) {
+    const Leg& parent = legs_[static_cast<size_t>(leg.follow)];
+    return covers(parent, to - dir_) && covers(parent, to);
+  }
+  return leg.carrier.count(to - dir_) && leg.carrier.count(to);
 }
 
 bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
@@ -186,7 +190,7 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
   }
   // Followers step after the others, carried along by the motion of the leg each follows.
   std::vector<size_t> leading, following;
-  for (size_t i : active) (carried(i, to) ? following : leading).push_back(i);
+  for (size_t i : active) (legs_[i].follow >= 0 && carried(i, to) ? following : leading).push_back(i);
   std::map<size_t, Points> followed_before;  // clip px, at `from`
   for (size_t i : following) {
     const auto parent = static_cast<size_t>(legs_[i].follow);
@@ -204,10 +208,14 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       if (g != legs_[i].guides.end()) guide = {scale_[i].to_working(g->second.points), g->second.weight};
       GivenMotion given;
       const bool follows = carried(i, to);
-      if (follows) {
+      if (follows && legs_[i].follow >= 0) {
         const auto parent = static_cast<size_t>(legs_[i].follow);
         given = {scale_[i].to_working(carried_along(followed_before.at(parent), out[parent]->points, points(i))),
                  out[parent]->confidence};
+      } else if (follows) {
+        const TrackedFrame& there = legs_[i].carrier.at(to);
+        given = {scale_[i].to_working(carried_along(legs_[i].carrier.at(from).points, there.points, points(i))),
+                 there.confidence};
       }
       const bool own_motion = legs_[i].settings.predict_motion && !follows;
       out[i] = in_clip(scale_[i],

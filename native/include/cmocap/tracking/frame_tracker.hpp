@@ -58,9 +58,10 @@ struct ContourTrack {
   std::map<int, Points> keys;  // user key contours inside the range
   bool closed = true;
   TrackSettings settings;
-  // The index of the contour this one follows, or -1. It is carried along by that one's motion in the frames
-  // both track in the same direction (also while tracking back from keys, when both have keys); elsewhere
-  // it is tracked on its own. The followed contour must not follow another.
+  // The index of the contour this one follows, or -1. It is carried along by that one's motion in every
+  // frame both track: in the sweeps they share, or, when it could not be (other directions, or keys on this
+  // one only), after the other contours, by that one's final frames. Elsewhere it is tracked on its own. The
+  // followed contour must not follow another.
   int follow = -1;
 };
 

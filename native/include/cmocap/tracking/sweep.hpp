@@ -23,7 +23,8 @@ namespace cmocap {
 // (points in clip pixels; StepGuide, contour_step.hpp). A leg that follows another (`follow`, its index in
 // the sweep's legs; that one must not follow a third) takes that one's motion (carried_along) as its motion
 // prediction in every step both make, then is refined on its own: a piece of an outline rides on the whole
-// outline, whose colour models hold it where the piece's own motion fit would slip.
+// outline, whose colour models hold it where the piece's own motion fit would slip. A leg may instead be
+// carried by the frames of a contour tracked before (`carrier`).
 struct Leg {
   int first = 0, last = 0;
   std::map<int, Points> anchors;
@@ -31,6 +32,9 @@ struct Leg {
   TrackSettings settings;
   std::map<int, StepGuide> guides;
   int follow = -1;
+  // Or, tracked before this sweep, the frames (clip px) of the contour this leg follows: it is carried along
+  // by them in every step whose two frames they hold.
+  std::map<int, TrackedFrame> carrier;
 };
 
 class Sweep {
@@ -51,7 +55,8 @@ class Sweep {
 
  private:
   bool covers(const Leg& leg, int frame) const;  // first <= frame <= last in the direction
-  // Leg i is carried along by the leg it follows in the step into `to` (both are tracked from the frame before).
+  // Leg i is carried along in the step into `to`, by the leg it follows (both tracked from the frame before)
+  // or by its carrier (holding both frames); not at its own anchors.
   bool carried(size_t i, int to) const;
   // Orders legs by the box of their current points (working px: a step's cost, roughly), largest first.
   void largest_first(std::vector<size_t>& legs) const;
