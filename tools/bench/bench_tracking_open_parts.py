@@ -10,7 +10,11 @@ The same pieces are then tracked once more together with the whole outline, each
 "follow"): their motion prediction is the outline's motion, their refinement their own.
 
     /usr/bin/python3 tools/bench/bench_tracking_open_parts.py [--pieces 10] [--points 50] [--set name=value ...]
-        [--sequence DIR | --rendered walk|dance|horse]
+        [--sequence DIR | --rendered walk|dance|horse] [--keys K]
+
+--keys K gives the pieces (not the outline) keys every K frames: their points there from a run without keys,
+each moved to the nearest true boundary pixel (as the shared protocol makes its keys); key frames are not
+scored.
 
 Skips (exit 0) when ../shared is absent.
 """
@@ -28,11 +32,15 @@ def boundary_distance(cv2, np, mask):
     return cv2.distanceTransform(1 - boundary, cv2.DIST_L2, 5)
 
 
-def scores(cv2, np, masks, tracked, tol):
-    """Per frame 1.. the share of points within tol px of the true boundary and their mean distance."""
+def scores(cv2, np, masks, tracked, tol, skip=()):
+    """Per frame 1.. the share of points within tol px of the true boundary and their mean distance (NaN for
+    the frames in `skip`)."""
     h, w = masks[0].shape
     within, mean = [], []
     for f in range(1, len(masks)):
+        if f in skip:
+            within.append(np.nan), mean.append(np.nan)
+            continue
         d = boundary_distance(cv2, np, masks[f])
         pts = np.concatenate([t[f] for t in tracked])
         x = np.clip(np.round(pts[:, 0]).astype(int), 0, w - 1)
@@ -50,6 +58,7 @@ def main():
     ap.add_argument("--pieces", type=int, default=10)
     ap.add_argument("--points", type=int, default=50)
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    ap.add_argument("--keys", type=int, default=0, help="keys on the pieces every K frames (0: none)")
     args = ap.parse_args()
     if not (davis.SHARED / "eval" / "contour_protocol.py").exists():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
@@ -71,30 +80,42 @@ def main():
     n = len(outline)
     pieces = [cmocap.resample_contour(outline[k * n // args.pieces:(k + 1) * n // args.pieces + 1], args.points,
                                       closed=False) for k in range(args.pieces)]
-    open_runs = cmocap.track_contours(frames, [dict(points=p, start_frame=0, end_frame=last, closed=False,
-                                                    settings=settings) for p in pieces])
+    keys = set(range(args.keys, last + 1, args.keys)) if args.keys else set()
+
+    def track(jobs):
+        """track_contours on `jobs`, then again with keys on the pieces (the jobs without `follow` or with)."""
+        runs = cmocap.track_contours(frames, jobs)
+        if not keys:
+            return runs
+        for job, run in zip(jobs, runs):
+            if not job["closed"]:
+                job["keys"] = {k: cp.snap(np.asarray(run[0][k], np.float32), masks[k]).astype(np.float64) for k in keys}
+        return cmocap.track_contours(frames, jobs)
+
+    open_runs = track([dict(points=p, start_frame=0, end_frame=last, closed=False, settings=settings) for p in pieces])
     whole_job = dict(points=cp.initial_contour(masks[0], 200).astype("float64"), start_frame=0, end_frame=last,
                      closed=True, settings=settings)
-    together = cmocap.track_contours(frames, [whole_job] + [
-        dict(points=p, start_frame=0, end_frame=last, closed=False, settings=settings, follow=0) for p in pieces])
+    together = track([whole_job] + [dict(points=p, start_frame=0, end_frame=last, closed=False, settings=settings,
+                                         follow=0) for p in pieces])
     whole = together[0][0]
     h, w = masks[0].shape
     tol = int(np.ceil(0.008 * np.hypot(h, w)))
-    rows = (("open pieces", scores(cv2, np, masks, [np.asarray(r[0]) for r in open_runs], tol)),
-            ("pieces following whole", scores(cv2, np, masks, [np.asarray(r[0]) for r in together[1:]], tol)),
-            ("closed whole outline", scores(cv2, np, masks, [np.asarray(whole)], tol)))
-    print(f"{args.pieces} open pieces x {args.points} points; share of points within {tol} px of the true boundary")
+    rows = (("open pieces", scores(cv2, np, masks, [np.asarray(r[0]) for r in open_runs], tol, keys)),
+            ("pieces following whole", scores(cv2, np, masks, [np.asarray(r[0]) for r in together[1:]], tol, keys)),
+            ("closed whole outline", scores(cv2, np, masks, [np.asarray(whole)], tol, keys)))
+    print(f"{args.pieces} open pieces x {args.points} points{f', keys every {args.keys}' if keys else ''}; "
+          f"share of points within {tol} px of the true boundary")
     print(f"{'contours':22s} {'mean':>6s} {'min':>6s} {'f1-10':>6s} {'f11-25':>6s} {'f26-49':>6s} {'mean px':>8s}")
     for name, (within, mean) in rows:
-        print(f"{name:22s} {within.mean():6.3f} {within.min():6.3f} {within[:10].mean():6.3f} "
-              f"{within[10:25].mean():6.3f} {within[25:].mean():6.3f} {mean.mean():8.1f}")
+        print(f"{name:22s} {np.nanmean(within):6.3f} {np.nanmin(within):6.3f} {np.nanmean(within[:10]):6.3f} "
+              f"{np.nanmean(within[10:25]):6.3f} {np.nanmean(within[25:]):6.3f} {np.nanmean(mean):8.1f}")
     # Does the confidence flag the lost pieces? Per piece and frame: its share within tolerance against its
     # confidence.
     share, confidence = [], []
     for r in open_runs:
-        within, _ = scores(cv2, np, masks, [np.asarray(r[0])], tol)
-        share.extend(within)
-        confidence.extend(np.asarray(r[1])[1:])
+        within, _ = scores(cv2, np, masks, [np.asarray(r[0])], tol, keys)
+        share.extend(within[~np.isnan(within)])
+        confidence.extend(c for f, c in enumerate(np.asarray(r[1])) if f > 0 and f not in keys)
     share, confidence = np.array(share), np.array(confidence)
     lost, held = share < 0.2, share >= 0.8
     print(f"confidence of the open pieces: correlation with their share {np.corrcoef(share, confidence)[0, 1]:.2f}; "
