@@ -100,7 +100,7 @@ import numpy as np
 from contour_mocap import cmocap
 texture = np.random.default_rng(1).integers(150, 255, (40, 40, 3)).astype(np.uint8)
 frames = []
-for i in range(800):
+for i in range(2000):
     frame = np.full((120, 160, 3), 30, np.uint8)
     x = 60 + int(round(20 * np.sin(i / 10)))
     frame[40:80, x:x + 40] = texture
@@ -110,7 +110,7 @@ interrupt = sys.argv[1] == "interrupt"
 print("tracking", flush=True)
 t0 = time.perf_counter()
 try:
-    cmocap.track_contour(frames, 0, box, 799)
+    cmocap.track_contour(frames, 0, box, 1999)
     print("done", time.perf_counter() - t0, flush=True)
 except KeyboardInterrupt:
     print("interrupted", time.perf_counter() - t0, flush=True)
@@ -119,7 +119,8 @@ except KeyboardInterrupt:
 
 def test_ctrl_c_stops_a_long_call_without_progress():
     # The same call run to its end, then interrupted a fifth of the way (as long as the run took): it must
-    # stop long before it would have ended.
+    # stop long before it would have ended. (A run of about 2 s: with a shorter one a busy machine's
+    # scheduling delays, a few tenths of a second, could let it end before the signal came.)
     env = dict(os.environ, PYTHONPATH=str(ADDON_STAGE))
     whole = subprocess.run([sys.executable, "-c", CTRL_C_SCRIPT, "whole"], capture_output=True, text=True, env=env)
     word, seconds = whole.stdout.split()[-2:]
