@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <limits>
 
 #include "cmocap/contours/contour.hpp"
@@ -67,4 +68,24 @@ TEST(Contours, BoundingBoxIsTheExtremeCoordinates) {
   const cmocap::Bounds none = cmocap::bounding_box({});
   EXPECT_EQ(none.lo, glm::dvec2(0.0));
   EXPECT_EQ(none.hi, glm::dvec2(0.0));
+}
+
+TEST(Contours, ResamplingAtSharesOfTheLengthRoundTripsWithArcShares) {
+  const Points open{{0, 0}, {10, 0}, {10, 30}};  // length 40
+  const std::vector<double> shares = cmocap::arc_shares(open, false);
+  ASSERT_EQ(shares.size(), 3u);
+  EXPECT_DOUBLE_EQ(shares[1], 0.25);
+  EXPECT_DOUBLE_EQ(shares[2], 1.0);
+  const Points at = cmocap::resample_at(open, false, {0.0, 0.125, 0.5, 1.0});
+  EXPECT_EQ(at[1], glm::dvec2(5, 0));
+  EXPECT_EQ(at[2], glm::dvec2(10, 10));
+  EXPECT_EQ(at[3], glm::dvec2(10, 30));
+  // A closed square (perimeter 40): shares from its first point round, never 1.
+  const Points square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  const std::vector<double> round = cmocap::arc_shares(square, true);
+  EXPECT_DOUBLE_EQ(round[3], 0.75);
+  const Points back = cmocap::resample_at(square, true, round);
+  for (size_t i = 0; i < square.size(); ++i) EXPECT_LT(glm::distance(back[i], square[i]), 1e-12);
+  EXPECT_EQ(cmocap::resample_at(square, true, {0.875})[0], glm::dvec2(0, 5));
+  EXPECT_THROW(cmocap::resample_at({{0, 0}}, false, {0.5}), cmocap::InvalidArgument);
 }

@@ -11,6 +11,7 @@
 #include "cmocap/contours/propagate.hpp"
 #include "cmocap/core/errors.hpp"
 #include "cmocap/tracking/frame_tracker.hpp"
+#include "cmocap/tracking/sweep.hpp"
 #include "tracking_scenes.hpp"
 
 using cmocap::Points;
@@ -178,6 +179,48 @@ TEST(TrackingFollow, AFollowerWithKeysOrTrackedBackIsCarriedByTheFollowedContour
       EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.0) << "contour " << k << " frame " << f.frame;
   EXPECT_EQ(together[1][5].points[3].x, arc_at(5)[3].x);  // a key, as given
   EXPECT_EQ(together[2].back().frame, 0);
+}
+
+TEST(TrackingFollow, AFollowerKeepsItsSpacingWhenTheFollowedPointsSlideUnevenly) {
+  // A still disc whose carrier (the followed contour's frames) stays on the rim while its points slide
+  // round it unevenly, bunching up towards the top: the arc over the top goes where the carrier takes its
+  // ends, its points evenly spaced between them, not bunched with the carrier's.
+  const CounterScene scene;
+  const int count = 6;
+  std::vector<cv::Mat> still(count, scene.frames(1).front());
+  cmocap::InMemoryFrames frames(still);
+  cmocap::Leg leg;
+  leg.first = 0;
+  leg.last = count - 1;
+  leg.closed = false;
+  leg.settings.snake = false;
+  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  leg.anchors = {{0, arc}};
+  for (int t = 0; t < count; ++t) {
+    Points rim;
+    for (int i = 0; i < 48; ++i) {
+      const double a = 2.0 * kPi * i / 48;
+      const double slid = a - 0.15 * t * std::sin(a + 0.5 * kPi);  // towards the top (angle -pi/2)
+      rim.push_back(scene.centre(0) + scene.radius * glm::dvec2(std::cos(slid), std::sin(slid)));
+    }
+    leg.carrier[t] = {t, rim, 0.9, {}};
+  }
+  cmocap::Sweep sweep(frames, 1, {leg});
+  const auto gaps = [](const Points& p) {
+    double lo = 1e9, hi = 0.0;
+    for (size_t i = 0; i + 1 < p.size(); ++i) lo = std::min(lo, glm::distance(p[i], p[i + 1])), hi = std::max(hi, glm::distance(p[i], p[i + 1]));
+    return hi / lo;
+  };
+  while (!sweep.done()) {
+    const auto step = sweep.advance();
+    ASSERT_TRUE(step[0]);
+    EXPECT_LT(gaps(step[0]->points), 1.05) << "frame " << step[0]->frame;
+    EXPECT_LT(worst_off_rim(step[0]->points, scene.centre(0), scene.radius), 0.5) << "frame " << step[0]->frame;
+  }
+  // Carried point by point, the same arc bunches up.
+  Points carried = arc;
+  for (int t = 1; t < count; ++t) carried = cmocap::carried_along(leg.carrier[t - 1].points, leg.carrier[t].points, carried);
+  EXPECT_GT(gaps(carried), 1.3);
 }
 
 TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {

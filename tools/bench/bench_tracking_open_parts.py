@@ -4,10 +4,11 @@
 The shared protocol scores one closed contour around the whole object. Artists also draw open contours along
 parts (a leg's outline, the back): this cuts the frame-0 mask's outline into --pieces pieces of --points
 points, tracks them as open contours together from frame 0 (unassisted, default settings), and reports per
-frame the share of points within the protocol's tolerance (ceil(0.008 x diagonal) px) of the true boundary and
-their mean distance to it, with the closed whole outline's points (same protocol, 200 points) for comparison.
+frame the share of points within the protocol's tolerance (ceil(0.008 x diagonal) px) of the true boundary,
+their mean distance to it and how evenly they stay spread (largest gap between neighbours over the median), with the closed whole outline's points (same protocol, 200 points) for comparison.
 The same pieces are then tracked once more together with the whole outline, each following it (track_contours'
-"follow"): their motion prediction is the outline's motion, their refinement their own.
+"follow"): their motion prediction is the outline's motion, and no snake (snake=False, as docs/api.md advises
+for followers on the followed outline).
 
     /usr/bin/python3 tools/bench/bench_tracking_open_parts.py [--pieces 10] [--points 50] [--set name=value ...]
         [--sequence DIR | --rendered walk|dance|horse] [--keys K]
@@ -48,6 +49,16 @@ def scores(cv2, np, masks, tracked, tol, skip=()):
         within.append(float((d[y, x] <= tol).mean()))
         mean.append(float(d[y, x].mean()))
     return np.array(within), np.array(mean)
+
+
+def gap_spread(np, runs, skip=()):
+    """Per contour and frame 1.. (but those in `skip`): the largest gap between neighbouring points over the
+    median gap."""
+    out = []
+    for points in runs:
+        gaps = np.linalg.norm(np.diff(np.asarray(points), axis=1), axis=2)
+        out.extend(g.max() / max(np.median(g), 1e-9) for f, g in enumerate(gaps) if f > 0 and f not in skip)
+    return np.array(out)
 
 
 def main():
@@ -95,7 +106,8 @@ def main():
     open_runs = track([dict(points=p, start_frame=0, end_frame=last, closed=False, settings=settings) for p in pieces])
     whole_job = dict(points=cp.initial_contour(masks[0], 200).astype("float64"), start_frame=0, end_frame=last,
                      closed=True, settings=settings)
-    together = track([whole_job] + [dict(points=p, start_frame=0, end_frame=last, closed=False, settings=settings,
+    follower = davis.make_settings(cmocap, ["snake=0"] + args.set)
+    together = track([whole_job] + [dict(points=p, start_frame=0, end_frame=last, closed=False, settings=follower,
                                          follow=0) for p in pieces])
     whole = together[0][0]
     h, w = masks[0].shape
@@ -105,10 +117,16 @@ def main():
             ("closed whole outline", scores(cv2, np, masks, [np.asarray(whole)], tol, keys)))
     print(f"{args.pieces} open pieces x {args.points} points{f', keys every {args.keys}' if keys else ''}; "
           f"share of points within {tol} px of the true boundary")
-    print(f"{'contours':22s} {'mean':>6s} {'min':>6s} {'f1-10':>6s} {'f11-25':>6s} {'f26-49':>6s} {'mean px':>8s}")
-    for name, (within, mean) in rows:
+    print(f"{'contours':22s} {'mean':>6s} {'min':>6s} {'f1-10':>6s} {'f11-25':>6s} {'f26-49':>6s} {'mean px':>8s}"
+          f" {'gaps':>5s} {'p95':>5s}")
+    spreads = (gap_spread(np, [r[0] for r in open_runs], keys), gap_spread(np, [r[0] for r in together[1:]], keys),
+               gap_spread(np, [np.concatenate([whole, whole[:, :1]], axis=1)], keys))
+    for (name, (within, mean)), spread in zip(rows, spreads):
         print(f"{name:22s} {np.nanmean(within):6.3f} {np.nanmin(within):6.3f} {np.nanmean(within[:10]):6.3f} "
-              f"{np.nanmean(within[10:25]):6.3f} {np.nanmean(within[25:]):6.3f} {np.nanmean(mean):8.1f}")
+              f"{np.nanmean(within[10:25]):6.3f} {np.nanmean(within[25:]):6.3f} {np.nanmean(mean):8.1f}"
+              f" {spread.mean():5.2f} {np.percentile(spread, 95):5.2f}")
+    print("gaps: per contour and frame its largest gap between neighbouring points over its median gap (1: even; "
+          "points bunched up make it large), mean and 95th percentile")
     # Does the confidence flag the lost pieces? Per piece and frame: its share within tolerance against its
     # confidence.
     share, confidence = [], []

@@ -9,7 +9,7 @@ The 10 contours (the outline scaled 0.6...1, all closed: the costliest kind) are
 cmocap.track_contours (per-frame work shared), on 1 and on 2 threads; the row "1 outline + 9 open" tracks
 the outline and nine open pieces of it instead (the kind of contours the paper draws), and "1 outline + 9
 following" the same with each piece following the outline (track_contours' "follow": the pieces take the
-outline's motion instead of fitting their own); decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
+outline's motion instead of fitting their own, and run no snake, as docs/api.md advises for them); decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
 the slow reference of one track_contour call per contour. The row "default, LK 21/30/400" is the default
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
@@ -103,14 +103,14 @@ def outline_and_pieces(outline, pieces, points, follow=False):
         (ring[k * points:(k + 1) * points], False, 0 if follow else None) for k in range(pieces)]
 
 
-def track_seconds_per_frame(provider, starts, settings, frames, together=True):
+def track_seconds_per_frame(provider, starts, settings, frames, together=True, follower=None):
     """Seconds per frame tracking `starts` (closed contours, or (points, closed, follow) triples) over `frames`
-    frames."""
+    frames; the followers with the settings `follower`."""
     starts = [s if isinstance(s, tuple) else (s, True, None) for s in starts]
     t0 = time.perf_counter()
     if together:
-        cmocap.track_contours(provider, [dict(points=p, start_frame=0, end_frame=frames - 1, closed=c,
-                                              settings=settings, follow=f) for p, c, f in starts])
+        cmocap.track_contours(provider, [dict(points=p, start_frame=0, end_frame=frames - 1, closed=c, follow=f,
+                                              settings=settings if f is None else follower) for p, c, f in starts])
     else:
         for p, c, _ in starts:
             cmocap.track_contour(provider, 0, p, frames - 1, closed=c, settings=settings)
@@ -158,6 +158,7 @@ def main():
     fast = make_settings(cmocap, args.set)
     fast.segment = False  # motion prediction + snake only (open contours always run this way)
     default = make_settings(cmocap, args.set)
+    follower = make_settings(cmocap, ["snake=0"] + args.set)
     earlier = make_settings(cmocap, ["lk_window=21", "lk_iterations=30", "max_corners=400"] + args.set)
     keys_only = make_settings(cmocap, ["grow_every_frame=0"] + args.set)
     full_res = make_settings(cmocap, ["working_size=0"] + args.set)
@@ -184,7 +185,7 @@ def main():
                 results[(name, threads)] = t
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             for name, starts_of in (("default, 1 outline + 9 open", mixed), ("default, 1 outline + 9 following", following)):
-                t = track_seconds_per_frame(provider, starts_of, default, args.frames)
+                t = track_seconds_per_frame(provider, starts_of, default, args.frames, follower=follower)
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
@@ -195,7 +196,8 @@ def main():
                 decodes.append(decode_seconds_per_frame(clip)[0])
                 tracks.append(track_seconds_per_frame(provider, starts, default, args.frames))
                 mixed_tracks.append(track_seconds_per_frame(provider, mixed, default, args.frames))
-                following_tracks.append(track_seconds_per_frame(provider, following, default, args.frames))
+                following_tracks.append(track_seconds_per_frame(provider, following, default, args.frames,
+                                                                follower=follower))
             if gain_before is not None:
                 print(f"  host check: a blur on 2 threads runs {gain_before:.2f}x / {two_thread_gain():.2f}x as fast as "
                       "on 1 before / after the pairs (2.00: the host gives both cores)")

@@ -1,5 +1,6 @@
 #include "cmocap/contours/contour.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -30,6 +31,25 @@ double arc_length(const Points& points, bool closed) {
   return points.empty() ? 0.0 : cumulative_arc_length(points, closed).back();
 }
 
+namespace {
+
+// The points at arc lengths `at` (increasing, within 0 .. the length) along the polyline with cumulative
+// lengths `s`.
+Points at_lengths(const Points& points, const std::vector<double>& s, const std::vector<double>& at) {
+  Points out(at.size());
+  size_t seg = 0;
+  for (size_t k = 0; k < at.size(); ++k) {
+    const double t = at[k];
+    while (seg + 2 < s.size() && s[seg + 1] < t) ++seg;
+    const double len = s[seg + 1] - s[seg];
+    const double u = len > 0.0 ? (t - s[seg]) / len : 0.0;
+    out[k] = glm::mix(points[seg], points[(seg + 1) % points.size()], u);
+  }
+  return out;
+}
+
+}  // namespace
+
 Points resample_by_arc_length(const Points& points, bool closed, int count) {
   validate_contour(points, closed);
   if (count < min_points(closed))
@@ -37,21 +57,30 @@ Points resample_by_arc_length(const Points& points, bool closed, int count) {
                           std::to_string(count));
   const std::vector<double> s = cumulative_arc_length(points, closed);
   const double total = s.back();
-  Points out(static_cast<size_t>(count));
-  if (total <= 0.0) {
-    std::fill(out.begin(), out.end(), points.front());
-    return out;
-  }
+  if (total <= 0.0) return Points(static_cast<size_t>(count), points.front());
   const double step = total / (closed ? count : count - 1);
-  size_t seg = 0;
-  for (int k = 0; k < count; ++k) {
-    const double t = std::min(step * k, total);
-    while (seg + 2 < s.size() && s[seg + 1] < t) ++seg;
-    const double len = s[seg + 1] - s[seg];
-    const double u = len > 0.0 ? (t - s[seg]) / len : 0.0;
-    out[static_cast<size_t>(k)] = glm::mix(points[seg], points[(seg + 1) % points.size()], u);
-  }
-  return out;
+  std::vector<double> at(static_cast<size_t>(count));
+  for (int k = 0; k < count; ++k) at[static_cast<size_t>(k)] = std::min(step * k, total);
+  return at_lengths(points, s, at);
+}
+
+Points resample_at(const Points& points, bool closed, const std::vector<double>& shares) {
+  validate_contour(points, closed);
+  const std::vector<double> s = cumulative_arc_length(points, closed);
+  const double total = s.back();
+  if (total <= 0.0) return Points(shares.size(), points.front());
+  std::vector<double> at;
+  for (double share : shares) at.push_back(std::clamp(share, 0.0, 1.0) * total);
+  return at_lengths(points, s, at);
+}
+
+std::vector<double> arc_shares(const Points& points, bool closed) {
+  if (points.empty()) return {};
+  std::vector<double> s = cumulative_arc_length(points, closed);
+  const double total = s.back();
+  s.resize(points.size());
+  for (double& v : s) v = total > 0.0 ? v / total : 0.0;
+  return s;
 }
 
 Points normals(const Points& points, bool closed) {

@@ -37,6 +37,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
     }
   }
   run.whole = run.current;
+  run.shares = arc_shares(run.current, run.closed);
   const int n = static_cast<int>(points.size());
   if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
 }
@@ -53,7 +54,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   const bool predicts = s.predict_motion || given;
   if (given && given->points.size() == at_from.size()) {
     if (!run.whole.empty()) run.whole = carried_along(at_from, given->points, run.whole);
-    guess = given->points;
+    guess = resample_at(given->points, closed, run.shares);
     motion = std::clamp(given->support, 0.0, 1.0);
   } else if (s.predict_motion) {
     const MotionEstimate est = predict_motion(from, to, at_from, closed, s, corners);

@@ -24,6 +24,14 @@ std::vector<double> cumulative_arc_length(const Points& points, bool closed);
 // one starts at its first point. Throws InvalidArgument for too few points or a count below min_points.
 Points resample_by_arc_length(const Points& points, bool closed, int count);
 
+// Points at the given shares of the polyline's arc length (each in [0, 1], increasing; for a closed one from
+// its first point round to it). Throws InvalidArgument for too few points.
+Points resample_at(const Points& points, bool closed, const std::vector<double>& shares);
+
+// Each point's share of the polyline's arc length from its first point: 0 .. 1 (open), 0 .. < 1 (closed);
+// all 0 for a polyline of length 0.
+std::vector<double> arc_shares(const Points& points, bool closed);
+
 // Unit normals at each point, the direction of the turned tangent (tangent (tx, ty) -> normal (-ty, tx)).
 // For a closed contour with positive signed_area (clockwise on screen, y down) the normal points inward.
 Points normals(const Points& points, bool closed);

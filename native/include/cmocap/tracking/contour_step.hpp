@@ -25,6 +25,7 @@ struct ContourRun {
   SnakeSystem snake;      // made once for the contour's size
   Points whole;           // closed contours: the contour when its region was last this large, moved on by the global motion since
   double gain = 1.0;      // how much brighter the current frame is than the one the colours were learned in
+  std::vector<double> shares;  // each point's share of the contour's length where the run was (re)started
 };
 
 // Whether a step of this contour follows the frames' brightness (closed, refined by segmentation, with
@@ -42,7 +43,9 @@ struct StepGuide {
 };
 
 // A motion prediction made outside the step (working px): a contour carried along by the one it follows.
-// `support` stands in for the motion fit's support in the confidence, in [0, 1].
+// `support` stands in for the motion fit's support in the confidence, in [0, 1]. The step spaces the points
+// along it as they were spaced at the run's (re)start: the followed contour's points slide along its outline
+// unevenly, and would bunch the follower's up.
 struct GivenMotion {
   Points points;
   double support = 1.0;
