@@ -1,6 +1,7 @@
 // A contour that follows another is carried along by that one's motion: carried_along on known motions, an
-// open arc of a turning disc's rim riding on the disc's outline over a background moving the other way,
-// the interactive tracker giving what track_contours gives, and bad `follow` indices.
+// open arc of a turning disc's rim riding on the disc's outline over a background moving the other way (with
+// keys of its own, tracked backwards), the interactive tracker giving what track_contours gives, and bad
+// `follow` indices.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "cmocap/contours/propagate.hpp"
 #include "cmocap/core/errors.hpp"
 #include "cmocap/tracking/frame_tracker.hpp"
+#include "cmocap/tracking/sweep.hpp"
 #include "tracking_scenes.hpp"
 
 using cmocap::Points;
@@ -144,6 +146,81 @@ TEST(TrackingFollow, AnArcOfTheRimRidesOnTheDiscOutlineAndTurnsWithIt) {
   piece.follow = -1;
   const auto alone = cmocap::track_contours(frames, {piece})[0];
   EXPECT_GT(worst_off_rim(alone.back().points, scene.centre(count - 1), scene.radius), 10.0);
+}
+
+TEST(TrackingFollow, AFollowerWithKeysOrTrackedBackIsCarriedByTheFollowedContoursFrames) {
+  // Keys on the arc only (its legs back from them have no leg of the outline to follow), or the arc tracked
+  // backwards while the outline goes forwards: it is carried by the outline's final frames instead.
+  const CounterScene scene;
+  const int count = 10;
+  cmocap::InMemoryFrames frames(scene.frames(count));
+  cmocap::TrackSettings fine;
+  fine.lk_window = 11;
+  fine.segment_tolerance = 1.0;
+  fine.snake = false;
+  cmocap::TrackSettings open;
+  open.snake = false;
+  const cmocap::ContourTrack whole{0, count - 1, tracking_scenes::circle(scene.centre(0), scene.radius, 48), {}, true, fine};
+  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  const auto arc_at = [&](int t) {
+    return moved(arc, [&](glm::dvec2 p) {
+      const glm::dvec2 d = p - scene.centre(0);
+      const double a = scene.spin * t;
+      return scene.centre(t) + glm::dvec2(std::cos(a) * d.x - std::sin(a) * d.y, std::sin(a) * d.x + std::cos(a) * d.y);
+    });
+  };
+  cmocap::ContourTrack keyed{0, count - 1, arc, {{5, arc_at(5)}, {9, arc_at(9)}}, false, open};
+  keyed.follow = 0;
+  cmocap::ContourTrack backwards{count - 1, 0, arc_at(count - 1), {}, false, open};
+  backwards.follow = 0;
+  const auto together = cmocap::track_contours(frames, {whole, keyed, backwards});
+  for (size_t k : {size_t{1}, size_t{2}})
+    for (const auto& f : together[k])
+      EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.0) << "contour " << k << " frame " << f.frame;
+  EXPECT_EQ(together[1][5].points[3].x, arc_at(5)[3].x);  // a key, as given
+  EXPECT_EQ(together[2].back().frame, 0);
+}
+
+TEST(TrackingFollow, AFollowerKeepsItsSpacingWhenTheFollowedPointsSlideUnevenly) {
+  // A still disc whose carrier (the followed contour's frames) stays on the rim while its points slide
+  // round it unevenly, bunching up towards the top: the arc over the top goes where the carrier takes its
+  // ends, its points evenly spaced between them, not bunched with the carrier's.
+  const CounterScene scene;
+  const int count = 6;
+  std::vector<cv::Mat> still(count, scene.frames(1).front());
+  cmocap::InMemoryFrames frames(still);
+  cmocap::Leg leg;
+  leg.first = 0;
+  leg.last = count - 1;
+  leg.closed = false;
+  leg.settings.snake = false;
+  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  leg.anchors = {{0, arc}};
+  for (int t = 0; t < count; ++t) {
+    Points rim;
+    for (int i = 0; i < 48; ++i) {
+      const double a = 2.0 * kPi * i / 48;
+      const double slid = a - 0.15 * t * std::sin(a + 0.5 * kPi);  // towards the top (angle -pi/2)
+      rim.push_back(scene.centre(0) + scene.radius * glm::dvec2(std::cos(slid), std::sin(slid)));
+    }
+    leg.carrier[t] = {t, rim, 0.9, {}};
+  }
+  cmocap::Sweep sweep(frames, 1, {leg});
+  const auto gaps = [](const Points& p) {
+    double lo = 1e9, hi = 0.0;
+    for (size_t i = 0; i + 1 < p.size(); ++i) lo = std::min(lo, glm::distance(p[i], p[i + 1])), hi = std::max(hi, glm::distance(p[i], p[i + 1]));
+    return hi / lo;
+  };
+  while (!sweep.done()) {
+    const auto step = sweep.advance();
+    ASSERT_TRUE(step[0]);
+    EXPECT_LT(gaps(step[0]->points), 1.05) << "frame " << step[0]->frame;
+    EXPECT_LT(worst_off_rim(step[0]->points, scene.centre(0), scene.radius), 0.5) << "frame " << step[0]->frame;
+  }
+  // Carried point by point, the same arc bunches up.
+  Points carried = arc;
+  for (int t = 1; t < count; ++t) carried = cmocap::carried_along(leg.carrier[t - 1].points, leg.carrier[t].points, carried);
+  EXPECT_GT(gaps(carried), 1.3);
 }
 
 TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {
