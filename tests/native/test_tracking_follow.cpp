@@ -149,8 +149,9 @@ TEST(TrackingFollow, AnArcOfTheRimRidesOnTheDiscOutlineAndTurnsWithIt) {
 }
 
 TEST(TrackingFollow, AFollowerWithKeysOrTrackedBackIsCarriedByTheFollowedContoursFrames) {
-  // Keys on the arc only (its legs back from them have no leg of the outline to follow), or the arc tracked
-  // backwards while the outline goes forwards: it is carried by the outline's final frames instead.
+  // Keys on the arc only (its legs back from them have no leg of the outline to follow), or beyond the
+  // outline's last key, or the arc tracked backwards while the outline goes forwards: it is carried by the
+  // outline's final frames instead.
   const CounterScene scene;
   const int count = 10;
   cmocap::InMemoryFrames frames(scene.frames(count));
@@ -162,19 +163,27 @@ TEST(TrackingFollow, AFollowerWithKeysOrTrackedBackIsCarriedByTheFollowedContour
   open.snake = false;
   const cmocap::ContourTrack whole{0, count - 1, tracking_scenes::circle(scene.centre(0), scene.radius, 48), {}, true, fine};
   const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
-  const auto arc_at = [&](int t) {
-    return moved(arc, [&](glm::dvec2 p) {
+
+  const auto turned = [&scene](int t) {
+    return [&scene, t](glm::dvec2 p) {
       const glm::dvec2 d = p - scene.centre(0);
       const double a = scene.spin * t;
       return scene.centre(t) + glm::dvec2(std::cos(a) * d.x - std::sin(a) * d.y, std::sin(a) * d.x + std::cos(a) * d.y);
-    });
+    };
   };
+  const auto arc_at = [&](int t) { return moved(arc, turned(t)); };
   cmocap::ContourTrack keyed{0, count - 1, arc, {{5, arc_at(5)}, {9, arc_at(9)}}, false, open};
   keyed.follow = 0;
   cmocap::ContourTrack backwards{count - 1, 0, arc_at(count - 1), {}, false, open};
   backwards.follow = 0;
-  const auto together = cmocap::track_contours(frames, {whole, keyed, backwards});
-  for (size_t k : {size_t{1}, size_t{2}})
+  // An outline with a key at frame 4 only (its points where the disc took them) is tracked back from there,
+  // not from the arc's last key.
+  cmocap::ContourTrack whole_keyed = whole;
+  whole_keyed.keys = {{4, moved(whole.points, turned(4))}};
+  cmocap::ContourTrack keyed_beyond = keyed;
+  keyed_beyond.follow = 3;
+  const auto together = cmocap::track_contours(frames, {whole, keyed, backwards, whole_keyed, keyed_beyond});
+  for (size_t k : {size_t{1}, size_t{2}, size_t{4}})
     for (const auto& f : together[k])
       EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.0) << "contour " << k << " frame " << f.frame;
   EXPECT_EQ(together[1][5].points[3].x, arc_at(5)[3].x);  // a key, as given

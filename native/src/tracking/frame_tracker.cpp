@@ -115,6 +115,19 @@ std::map<int, TrackedFrame> final_frames(const ContourTrack& c, LegResults& forw
   return out;
 }
 
+// Whether contour k follows none, or can follow the one it follows in the sweeps they share: the same
+// direction, and that one tracked back over every frame k is tracked back over (from k's last key to its
+// start), if k has keys.
+bool follows_in_shared_sweeps(const std::vector<ContourTrack>& contours, const std::vector<ContourPlan>& plans, size_t k) {
+  if (contours[k].follow < 0) return true;
+  const auto p = static_cast<size_t>(contours[k].follow);
+  const int dir = direction(contours[k]);
+  if (dir != direction(contours[p])) return false;
+  if (plans[k].keys.size() == 1) return true;
+  return plans[p].keys.size() > 1 && (plans[p].keys.back() - plans[k].keys.back()) * dir >= 0 &&
+         (contours[k].start - contours[p].start) * dir >= 0;
+}
+
 // Tracks the contours `chosen`. Each contour with keys: first a leg back from its last key to its start, then
 // the leg forward from its start through every key to its end. Between two keys the leg forward is guided by
 // the leg back: each step's prediction is moved towards where the leg back had the contour, by closeness in
@@ -228,12 +241,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   // (another direction, or keys of its own where the followed contour has none, so that its legs back have
   // nothing to follow) is tracked after the others, carried along by the followed contour's final frames.
   std::vector<size_t> first, later;
-  for (size_t k = 0; k < n; ++k) {
-    const int parent = contours[k].follow;
-    const bool shares_sweeps = parent < 0 || (direction(contours[k]) == direction(contours[static_cast<size_t>(parent)]) &&
-                                              (plans[k].keys.size() == 1 || plans[static_cast<size_t>(parent)].keys.size() > 1));
-    (shares_sweeps ? first : later).push_back(k);
-  }
+  for (size_t k = 0; k < n; ++k) (follows_in_shared_sweeps(contours, plans, k) ? first : later).push_back(k);
   std::vector<LegResults> forward(n), backward(n);
   std::vector<std::map<int, TrackedFrame>> carriers(n);
   bool going = track_stage(frames, contours, plans, first, carriers, forward, backward, progress, done, total);
