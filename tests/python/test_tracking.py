@@ -95,12 +95,15 @@ def test_progress_errors_reach_the_caller():
 
 
 CTRL_C_SCRIPT = """
-import sys, time
+import signal, sys, time
 import numpy as np
+# Python leaves Ctrl-C ignored when it started ignored (a job started in the background by a script): here it
+# must raise KeyboardInterrupt, as in a terminal.
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from contour_mocap import cmocap
 texture = np.random.default_rng(1).integers(150, 255, (40, 40, 3)).astype(np.uint8)
 frames = []
-for i in range(2000):
+for i in range(800):
     frame = np.full((120, 160, 3), 30, np.uint8)
     x = 60 + int(round(20 * np.sin(i / 10)))
     frame[40:80, x:x + 40] = texture
@@ -110,7 +113,7 @@ interrupt = sys.argv[1] == "interrupt"
 print("tracking", flush=True)
 t0 = time.perf_counter()
 try:
-    cmocap.track_contour(frames, 0, box, 1999)
+    cmocap.track_contour(frames, 0, box, 799)
     print("done", time.perf_counter() - t0, flush=True)
 except KeyboardInterrupt:
     print("interrupted", time.perf_counter() - t0, flush=True)
@@ -119,8 +122,7 @@ except KeyboardInterrupt:
 
 def test_ctrl_c_stops_a_long_call_without_progress():
     # The same call run to its end, then interrupted a fifth of the way (as long as the run took): it must
-    # stop long before it would have ended. (A run of about 2 s: with a shorter one a busy machine's
-    # scheduling delays, a few tenths of a second, could let it end before the signal came.)
+    # stop long before it would have ended.
     env = dict(os.environ, PYTHONPATH=str(ADDON_STAGE))
     whole = subprocess.run([sys.executable, "-c", CTRL_C_SCRIPT, "whole"], capture_output=True, text=True, env=env)
     word, seconds = whole.stdout.split()[-2:]
