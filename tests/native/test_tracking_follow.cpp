@@ -232,6 +232,23 @@ TEST(TrackingFollow, AFollowerKeepsItsSpacingWhenTheFollowedPointsSlideUnevenly)
   EXPECT_GT(gaps(carried), 1.3);
 }
 
+TEST(TrackingFollow, AFollowerAtAnotherWorkingScaleIsCarriedInTheClipsPixels) {
+  // A 1200 px wide clip: the outline is tracked at the default working size (960 px, scale 0.8), the arc on
+  // the clip's own pixels (working_size 0).
+  CounterScene scene;
+  scene.size = cv::Size(1200, 900);
+  const int count = 6;
+  cmocap::InMemoryFrames frames(scene.frames(count));
+  cmocap::TrackSettings open;
+  open.snake = false;
+  open.working_size = 0;
+  const cmocap::ContourTrack whole{0, count - 1, tracking_scenes::circle(scene.centre(0), scene.radius, 48), {}, true, {}};
+  cmocap::ContourTrack piece{0, count - 1, scene.arc(-0.75 * kPi, -0.25 * kPi, 20), {}, false, open};
+  piece.follow = 0;
+  const auto together = cmocap::track_contours(frames, {whole, piece});
+  for (const auto& f : together[1]) EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.5) << f.frame;
+}
+
 TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {
   const CounterScene scene;
   const int count = 6;
