@@ -55,6 +55,9 @@ struct CounterScene {
     return out;
   }
 
+  Points outline(int n = 48) const { return tracking_scenes::circle(centre(0), radius, n); }
+  Points top_arc() const { return arc(-0.75 * kPi, -0.25 * kPi, 20); }
+
   // The open arc over the disc's top from angle a0 to a1 (image angles: y down), n points, at frame 0.
   Points arc(double a0, double a1, int n) const {
     Points out;
@@ -65,6 +68,22 @@ struct CounterScene {
     return out;
   }
 };
+
+// As in TrackingSynthetic's disc: sub-pixel settings for the outline, no snake (the texture has edges of its
+// own: these tests measure the motion).
+cmocap::TrackSettings subpixel() {
+  cmocap::TrackSettings s;
+  s.lk_window = 11;
+  s.segment_tolerance = 1.0;
+  s.snake = false;
+  return s;
+}
+
+cmocap::TrackSettings no_snake() {
+  cmocap::TrackSettings s;
+  s.snake = false;
+  return s;
+}
 
 double worst_off_rim(const Points& points, glm::dvec2 centre, double radius) {
   double worst = 0.0;
@@ -111,18 +130,9 @@ TEST(TrackingFollow, AnArcOfTheRimRidesOnTheDiscOutlineAndTurnsWithIt) {
   const CounterScene scene;
   const int count = 10;
   cmocap::InMemoryFrames frames(scene.frames(count));
-  const Points outline = tracking_scenes::circle(scene.centre(0), scene.radius, 48);
-  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
-  // As in TrackingSynthetic's disc: sub-pixel settings for the outline; no snake (the texture has edges of
-  // its own: this measures the motion).
-  cmocap::TrackSettings fine;
-  fine.lk_window = 11;
-  fine.segment_tolerance = 1.0;
-  fine.snake = false;
-  cmocap::TrackSettings open;
-  open.snake = false;
-  const cmocap::ContourTrack whole{0, count - 1, outline, {}, true, fine};
-  cmocap::ContourTrack piece{0, count - 1, arc, {}, false, open};
+  const Points outline = scene.outline(), arc = scene.top_arc();
+  const cmocap::ContourTrack whole{0, count - 1, outline, {}, true, subpixel()};
+  cmocap::ContourTrack piece{0, count - 1, arc, {}, false, no_snake()};
 
   piece.follow = 0;
   const auto together = cmocap::track_contours(frames, {whole, piece});
@@ -155,14 +165,9 @@ TEST(TrackingFollow, AFollowerWithKeysOrTrackedBackIsCarriedByTheFollowedContour
   const CounterScene scene;
   const int count = 10;
   cmocap::InMemoryFrames frames(scene.frames(count));
-  cmocap::TrackSettings fine;
-  fine.lk_window = 11;
-  fine.segment_tolerance = 1.0;
-  fine.snake = false;
-  cmocap::TrackSettings open;
-  open.snake = false;
-  const cmocap::ContourTrack whole{0, count - 1, tracking_scenes::circle(scene.centre(0), scene.radius, 48), {}, true, fine};
-  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  const cmocap::TrackSettings open = no_snake();
+  const cmocap::ContourTrack whole{0, count - 1, scene.outline(), {}, true, subpixel()};
+  const Points arc = scene.top_arc();
 
   const auto turned = [&scene](int t) {
     return [&scene, t](glm::dvec2 p) {
@@ -203,7 +208,7 @@ TEST(TrackingFollow, AFollowerKeepsItsSpacingWhenTheFollowedPointsSlideUnevenly)
   leg.last = count - 1;
   leg.closed = false;
   leg.settings.snake = false;
-  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  const Points arc = scene.top_arc();
   leg.anchors = {{0, arc}};
   for (int t = 0; t < count; ++t) {
     Points rim;
@@ -239,11 +244,10 @@ TEST(TrackingFollow, AFollowerAtAnotherWorkingScaleIsCarriedInTheClipsPixels) {
   scene.size = cv::Size(1200, 900);
   const int count = 6;
   cmocap::InMemoryFrames frames(scene.frames(count));
-  cmocap::TrackSettings open;
-  open.snake = false;
+  cmocap::TrackSettings open = no_snake();
   open.working_size = 0;
-  const cmocap::ContourTrack whole{0, count - 1, tracking_scenes::circle(scene.centre(0), scene.radius, 48), {}, true, {}};
-  cmocap::ContourTrack piece{0, count - 1, scene.arc(-0.75 * kPi, -0.25 * kPi, 20), {}, false, open};
+  const cmocap::ContourTrack whole{0, count - 1, scene.outline(), {}, true, {}};
+  cmocap::ContourTrack piece{0, count - 1, scene.top_arc(), {}, false, open};
   piece.follow = 0;
   const auto together = cmocap::track_contours(frames, {whole, piece});
   for (const auto& f : together[1]) EXPECT_LT(worst_off_rim(f.points, scene.centre(f.frame), scene.radius), 1.5) << f.frame;
@@ -253,8 +257,7 @@ TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {
   const CounterScene scene;
   const int count = 6;
   cmocap::InMemoryFrames frames(scene.frames(count));
-  const Points outline = tracking_scenes::circle(scene.centre(0), scene.radius, 48);
-  const Points arc = scene.arc(-0.75 * kPi, -0.25 * kPi, 20);
+  const Points outline = scene.outline(), arc = scene.top_arc();
   cmocap::ContourTrack piece{0, count - 1, arc, {}, false, {}};
   piece.follow = 1;  // the followed contour may come after its follower
   const auto ranged = cmocap::track_contours(frames, {piece, cmocap::ContourTrack{0, count - 1, outline, {}, true, {}}});
@@ -272,7 +275,7 @@ TEST(TrackingFollow, TheFrameTrackerCarriesAFollowerAsTrackContoursDoes) {
 TEST(TrackingFollow, BadFollowIndicesAreRejectedBeforeAnyWork) {
   const CounterScene scene;
   cmocap::InMemoryFrames frames(scene.frames(2));
-  const Points outline = tracking_scenes::circle(scene.centre(0), scene.radius, 24);
+  const Points outline = scene.outline(24);
   const auto contour = [&](int follow) {
     cmocap::ContourTrack c{0, 1, outline, {}, true, {}};
     c.follow = follow;
