@@ -13,11 +13,13 @@ checking the tracker on subjects this project has no real footage of: a person, 
 The skinned rig is rendered by Blender (render_sequence_blender.py, Workbench, transparent film) and laid
 over a real photograph: DAVIS horsejump-high's frame 0 with its horse and rider painted out (OpenCV's
 inpainting), shifted as the following camera pans (a third of the subject's parallax: the background is
-further away). The mask is the render's alpha. Made here, so not the protocol's "real video nobody here
+further away). The mask is the render's alpha; vertices.npy holds where each skin vertex is in every frame
+(render_sequence_blender.py). Made here, so not the protocol's "real video nobody here
 made": a check of generality beside it, not a replacement. Needs ../shared (the BVH and the background).
 """
 import argparse
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -68,6 +70,7 @@ def composite(render_dir, out, size):
         frame = rgba[:, :, :3] * alpha + frame * (1.0 - alpha)
         cv2.imwrite(str(out / "frames" / f"{k:05d}.jpg"), frame.astype(np.uint8), [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / f"{k:05d}.png"), ((rgba[:, :, 3] > 127) * 255).astype(np.uint8))
+    shutil.copy(render_dir / "vertices.npy", out / "vertices.npy")  # the subject is not shifted: same pixels
 
 
 SUBJECTS = ("walk", "dance", "horse")
@@ -97,7 +100,7 @@ def rendered_sequence(subject):
     """The default-size sequence of SUBJECT in CACHE, rendered first if it is not there (for the benches'
     --rendered option)."""
     out = CACHE / subject
-    if len(list((out / "masks").glob("*.png"))) < 50:
+    if len(list((out / "masks").glob("*.png"))) < 50 or not (out / "vertices.npy").exists():
         print(f"rendering {subject} into {out} (about a minute) ...", flush=True)
         make_sequence(subject, out)
     return str(out)

@@ -8,7 +8,9 @@ alpha is the ground-truth mask).
 The human wears vertex-colour clothes by body part (the dominant bone of each vertex), the horse a bay coat
 with dark lower legs; both with a fine random mottle, so that there is texture for tracking, like cloth or
 hair. OUT_DIR/camera.txt gets the camera's travel along Y per frame (m) and the image's px per metre at the
-subject, for the background's parallax.
+subject, for the background's parallax; OUT_DIR/vertices.npy every skin vertex's image position per frame
+((F, V, 2) float32 pixels, x right, y down, (0, 0) the centre of the top-left pixel), where each bit of the
+surface went (for measuring how far tracked points slide along the outline).
 """
 
 import argparse
@@ -17,6 +19,7 @@ import sys
 
 import bpy
 import numpy as np
+from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Vector
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -73,6 +76,18 @@ def paint(skin, rig_name, rng):
     mesh.color_attributes.active_color = attribute
 
 
+def vertex_pixels(scene, camera, skin, size):
+    """The deformed skin's vertices in image pixels, (V, 2)."""
+    evaluated = skin.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    mesh = evaluated.to_mesh()
+    out = np.empty((len(mesh.vertices), 2), np.float32)
+    for v in mesh.vertices:
+        u, w, _ = world_to_camera_view(scene, camera, evaluated.matrix_world @ v.co)
+        out[v.index] = (u * size[0] - 0.5, (1.0 - w) * size[1] - 0.5)
+    evaluated.to_mesh_clear()
+    return out
+
+
 def setup_scene(size):
     bpy.ops.wm.read_factory_settings(use_empty=True)
     scene = bpy.context.scene
@@ -117,7 +132,7 @@ def main():
     centre, height = (joints.min(0) + joints.max(0)) / 2, 1.15 * np.ptp(joints[:, 2])  # 1.15: the flesh
     frame_height_per_m = 2.0 * np.tan(np.arctan(18.0 / camera.data.lens) * size[1] / size[0])
     distance = height / (0.6 * frame_height_per_m)
-    travel = []
+    travel, vertices = [], []
     for k in range(len(rotations)):
         armature_build.apply_pose(arm, rig, rotations[k], translation[k])
         # The walk goes along world Y; the camera, on +X looking back, follows at half the subject's speed.
@@ -128,6 +143,8 @@ def main():
         bpy.context.view_layer.update()
         scene.render.filepath = str(out / f"{k:05d}.png")
         bpy.ops.render.render(write_still=True)
+        vertices.append(vertex_pixels(scene, camera, skin, size))
+    np.save(out / "vertices.npy", np.array(vertices))
     px_per_m = size[1] / (frame_height_per_m * distance)
     (out / "camera.txt").write_text(f"{px_per_m:.4f}\n" + " ".join(f"{t:.5f}" for t in travel) + "\n")
 
