@@ -3,6 +3,7 @@
 checking the tracker on subjects this project has no real footage of: a person, and a horse swinging its legs.
 
     /usr/bin/python3 tools/bench/make_rendered_sequence.py SUBJECT OUT_DIR [--frames 50] [--blender blender]
+        [--vertices]
     (or bench_tracking_davis.py / bench_tracking_open_parts.py --rendered SUBJECT, which render into
     /tmp/cmocap-bench/rendered/SUBJECT once and reuse it)
     SUBJECT: walk   -- the human rig walking as in the CMU recording 131_02 (its frames 700..994, 20 fps)
@@ -13,8 +14,8 @@ checking the tracker on subjects this project has no real footage of: a person, 
 The skinned rig is rendered by Blender (render_sequence_blender.py, Workbench, transparent film) and laid
 over a real photograph: DAVIS horsejump-high's frame 0 with its horse and rider painted out (OpenCV's
 inpainting), shifted as the following camera pans (a third of the subject's parallax: the background is
-further away). The mask is the render's alpha; vertices.npy holds where each skin vertex is in every frame
-(render_sequence_blender.py). Made here, so not the protocol's "real video nobody here
+further away). The mask is the render's alpha; with --vertices, vertices.npy holds where each skin vertex
+is in every frame (render_sequence_blender.py). Made here, so not the protocol's "real video nobody here
 made": a check of generality beside it, not a replacement. Needs ../shared (the BVH and the background).
 """
 import argparse
@@ -70,15 +71,14 @@ def composite(render_dir, out, size):
         frame = rgba[:, :, :3] * alpha + frame * (1.0 - alpha)
         cv2.imwrite(str(out / "frames" / f"{k:05d}.jpg"), frame.astype(np.uint8), [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / f"{k:05d}.png"), ((rgba[:, :, 3] > 127) * 255).astype(np.uint8))
-    shutil.copy(render_dir / "vertices.npy", out / "vertices.npy")  # the subject is not shifted: same pixels
 
 
 SUBJECTS = ("walk", "dance", "horse")
 CACHE = pathlib.Path("/tmp/cmocap-bench/rendered")
 
 
-def make_sequence(subject, out, frames=50, size=(854, 480), blender="blender"):
-    """Renders SUBJECT into out/frames and out/masks (about a minute)."""
+def make_sequence(subject, out, frames=50, size=(854, 480), blender="blender", vertices=False):
+    """Renders SUBJECT into out/frames and out/masks (about a minute); with `vertices` also out/vertices.npy."""
     if subject == "walk":
         rotations, translation = bvh_motion(frames, step=6, first=700)
     else:
@@ -89,20 +89,23 @@ def make_sequence(subject, out, frames=50, size=(854, 480), blender="blender"):
         np.savez(motion, rotations=rotations, translation=translation)
         done = subprocess.run([blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
                                str(HERE / "render_sequence_blender.py"), "--", str(pathlib.Path(tmp) / "render"),
-                               "--motion", str(motion), "--rig", rig, "--size", f"{size[0]}x{size[1]}"],
+                               "--motion", str(motion), "--rig", rig, "--size", f"{size[0]}x{size[1]}"] +
+                              (["--vertices"] if vertices else []),
                               capture_output=True, text=True)
         if done.returncode != 0:  # Blender's output only when it failed (it prints GPU notices on success too)
             sys.exit(f"rendering {subject} failed:\n{done.stdout[-2000:]}\n{done.stderr[-2000:]}")
         composite(pathlib.Path(tmp) / "render", pathlib.Path(out), size)
+        if vertices:  # the subject is not shifted in the composite: the same pixels
+            shutil.copy(pathlib.Path(tmp) / "render" / "vertices.npy", pathlib.Path(out) / "vertices.npy")
 
 
 def rendered_sequence(subject):
-    """The default-size sequence of SUBJECT in CACHE, rendered first if it is not there (for the benches'
-    --rendered option)."""
+    """The default-size sequence of SUBJECT in CACHE with its vertices.npy, rendered first if it is not there
+    (for the benches' --rendered option)."""
     out = CACHE / subject
     if len(list((out / "masks").glob("*.png"))) < 50 or not (out / "vertices.npy").exists():
         print(f"rendering {subject} into {out} (about a minute) ...", flush=True)
-        make_sequence(subject, out)
+        make_sequence(subject, out, vertices=True)
     return str(out)
 
 
@@ -113,8 +116,10 @@ def main():
     ap.add_argument("--frames", type=int, default=50)
     ap.add_argument("--size", default="854x480")
     ap.add_argument("--blender", default="blender")
+    ap.add_argument("--vertices", action="store_true", help="also write vertices.npy (each skin vertex's pixels)")
     args = ap.parse_args()
-    make_sequence(args.subject, args.out, args.frames, tuple(int(v) for v in args.size.split("x")), args.blender)
+    make_sequence(args.subject, args.out, args.frames, tuple(int(v) for v in args.size.split("x")), args.blender,
+                  args.vertices)
     print(f"wrote {args.frames} frames and masks to {args.out}")
 
 

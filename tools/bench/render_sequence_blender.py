@@ -3,13 +3,13 @@ a camera that follows it at half its speed, rendered by Workbench on a transpare
 alpha is the ground-truth mask).
 
     blender -b --factory-startup --python-exit-code 1 --python tools/bench/render_sequence_blender.py -- \
-        OUT_DIR --motion MOTION.npz --rig human|horse [--size 854x480]
+        OUT_DIR --motion MOTION.npz --rig human|horse [--size 854x480] [--vertices]
 
 The human wears vertex-colour clothes by body part (the dominant bone of each vertex), the horse a bay coat
 with dark lower legs; both with a fine random mottle, so that there is texture for tracking, like cloth or
 hair. OUT_DIR/camera.txt gets the camera's travel along Y per frame (m) and the image's px per metre at the
-subject, for the background's parallax; OUT_DIR/vertices.npy every skin vertex's image position per frame
-((F, V, 2) float32 pixels, x right, y down, (0, 0) the centre of the top-left pixel), where each bit of the
+subject, for the background's parallax; with --vertices, OUT_DIR/vertices.npy every skin vertex's image
+position per frame ((F, V, 2) float32 pixels, x right, y down, (0, 0) the centre of the top-left pixel), where each bit of the
 surface went (for measuring how far tracked points slide along the outline).
 """
 
@@ -50,6 +50,7 @@ def parse_args():
     p.add_argument("--motion", required=True, help=".npz with rotations (F, S, 4) and translation (F, 3)")
     p.add_argument("--rig", choices=["human", "horse"], required=True)
     p.add_argument("--size", default="854x480")
+    p.add_argument("--vertices", action="store_true", help="also write vertices.npy (about 20 s and 20 MB more)")
     return p.parse_args(argv)
 
 
@@ -143,8 +144,10 @@ def main():
         bpy.context.view_layer.update()
         scene.render.filepath = str(out / f"{k:05d}.png")
         bpy.ops.render.render(write_still=True)
-        vertices.append(vertex_pixels(scene, camera, skin, size))
-    np.save(out / "vertices.npy", np.array(vertices))
+        if args.vertices:
+            vertices.append(vertex_pixels(scene, camera, skin, size))
+    if args.vertices:
+        np.save(out / "vertices.npy", np.array(vertices))
     px_per_m = size[1] / (frame_height_per_m * distance)
     (out / "camera.txt").write_text(f"{px_per_m:.4f}\n" + " ".join(f"{t:.5f}" for t in travel) + "\n")
 
