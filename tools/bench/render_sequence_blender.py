@@ -9,8 +9,8 @@ The human wears vertex-colour clothes by body part (the dominant bone of each ve
 with dark lower legs; both with a fine random mottle, so that there is texture for tracking, like cloth or
 hair. OUT_DIR/camera.txt gets the camera's travel along Y per frame (m) and the image's px per metre at the
 subject, for the background's parallax; with --vertices, OUT_DIR/vertices.npy every skin vertex's image
-position per frame ((F, V, 2) float32 pixels, x right, y down, (0, 0) the centre of the top-left pixel), where each bit of the
-surface went (for measuring how far tracked points slide along the outline).
+position per frame ((F, V, 2) float32 pixels, x right, y down, (0, 0) the centre of the top-left pixel):
+where each bit of the surface went, for measuring how far tracked points slide along the outline.
 """
 
 import argparse
