@@ -3,12 +3,14 @@ a camera that follows it at half its speed, rendered by Workbench on a transpare
 alpha is the ground-truth mask).
 
     blender -b --factory-startup --python-exit-code 1 --python tools/bench/render_sequence_blender.py -- \
-        OUT_DIR --motion MOTION.npz --rig human|horse [--size 854x480]
+        OUT_DIR --motion MOTION.npz --rig human|horse [--size 854x480] [--vertices]
 
 The human wears vertex-colour clothes by body part (the dominant bone of each vertex), the horse a bay coat
 with dark lower legs; both with a fine random mottle, so that there is texture for tracking, like cloth or
 hair. OUT_DIR/camera.txt gets the camera's travel along Y per frame (m) and the image's px per metre at the
-subject, for the background's parallax.
+subject, for the background's parallax; with --vertices, OUT_DIR/vertices.npy every skin vertex's image
+position per frame ((F, V, 2) float32 pixels, x right, y down, (0, 0) the centre of the top-left pixel):
+where each bit of the surface went, for measuring how far tracked points slide along the outline.
 """
 
 import argparse
@@ -17,6 +19,7 @@ import sys
 
 import bpy
 import numpy as np
+from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Vector
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -47,6 +50,7 @@ def parse_args():
     p.add_argument("--motion", required=True, help=".npz with rotations (F, S, 4) and translation (F, 3)")
     p.add_argument("--rig", choices=["human", "horse"], required=True)
     p.add_argument("--size", default="854x480")
+    p.add_argument("--vertices", action="store_true", help="also write vertices.npy (about 20 s and 20 MB more)")
     return p.parse_args(argv)
 
 
@@ -71,6 +75,18 @@ def paint(skin, rig_name, rng):
     attribute = mesh.color_attributes.new("clothes", "FLOAT_COLOR", "POINT")
     attribute.data.foreach_set("color", colours.ravel())
     mesh.color_attributes.active_color = attribute
+
+
+def vertex_pixels(scene, camera, skin, size):
+    """The deformed skin's vertices in image pixels, (V, 2)."""
+    evaluated = skin.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    mesh = evaluated.to_mesh()
+    out = np.empty((len(mesh.vertices), 2), np.float32)
+    for v in mesh.vertices:
+        u, w, _ = world_to_camera_view(scene, camera, evaluated.matrix_world @ v.co)
+        out[v.index] = (u * size[0] - 0.5, (1.0 - w) * size[1] - 0.5)
+    evaluated.to_mesh_clear()
+    return out
 
 
 def setup_scene(size):
@@ -117,7 +133,7 @@ def main():
     centre, height = (joints.min(0) + joints.max(0)) / 2, 1.15 * np.ptp(joints[:, 2])  # 1.15: the flesh
     frame_height_per_m = 2.0 * np.tan(np.arctan(18.0 / camera.data.lens) * size[1] / size[0])
     distance = height / (0.6 * frame_height_per_m)
-    travel = []
+    travel, vertices = [], []
     for k in range(len(rotations)):
         armature_build.apply_pose(arm, rig, rotations[k], translation[k])
         # The walk goes along world Y; the camera, on +X looking back, follows at half the subject's speed.
@@ -128,6 +144,10 @@ def main():
         bpy.context.view_layer.update()
         scene.render.filepath = str(out / f"{k:05d}.png")
         bpy.ops.render.render(write_still=True)
+        if args.vertices:
+            vertices.append(vertex_pixels(scene, camera, skin, size))
+    if args.vertices:
+        np.save(out / "vertices.npy", np.array(vertices))
     px_per_m = size[1] / (frame_height_per_m * distance)
     (out / "camera.txt").write_text(f"{px_per_m:.4f}\n" + " ".join(f"{t:.5f}" for t in travel) + "\n")
 
