@@ -392,7 +392,7 @@ cmocap.get_num_threads() threads). `contours` is a list of dicts with the argume
 have its own range, keys and settings. Returns a list with one (points, confidence, outside) tuple per
 contour, exactly what track_contour returns for it alone, except for a follower: "follow": k makes the
 contour's motion prediction the motion of contour k (its points carried along by the nearest of k's points),
-in the frames both track in the same direction, before its own refinement. Give a piece of an outline (a
+in every frame k is tracked through, before its own refinement (docs/api.md, "Followers"). Give a piece of an outline (a
 leg, the back) the whole outline to follow: the outline's colour models hold it where the piece's own
 motion fit slips. Contour k must not follow another. progress: as track_contour's, done and total counting
 every contour's frames. Errors as track_contour (raised before any work), ValueError for a missing or
