@@ -11,11 +11,12 @@ The same pieces are then tracked once more together with the whole outline, each
 for followers on the followed outline).
 
     /usr/bin/python3 tools/bench/bench_tracking_open_parts.py [--pieces 10] [--points 50] [--set name=value ...]
-        [--sequence DIR | --rendered walk|dance|horse] [--keys K]
+        [--sequence DIR | --rendered walk|dance|horse] [--keys K] [--overlay IMAGE [--overlay-frame F]]
 
 --keys K gives the pieces (not the outline) keys every K frames: their points there from a run without keys,
 each moved to the nearest true boundary pixel (as the shared protocol makes its keys); key frames are not
-scored.
+scored. --overlay writes a picture of frame F (default 30): the pieces alone above, following below, each
+piece in its own colour over the true boundary (white).
 
 Skips (exit 0) when ../shared is absent.
 """
@@ -61,6 +62,26 @@ def gap_spread(np, runs, skip=()):
     return np.array(out)
 
 
+PIECE_COLOURS = ((0, 0, 255), (0, 200, 0), (255, 0, 0), (0, 220, 255), (255, 0, 255), (255, 255, 0), (0, 128, 255),
+                 (128, 0, 255), (255, 128, 0), (128, 255, 0))
+
+
+def overlay(cv2, np, frame, mask, rows):
+    """The frame once per row of pieces (a list of (N, 2) arrays), stacked, over the mask's outline."""
+    out = []
+    for pieces in rows:
+        img = frame.copy()
+        cv2.drawContours(img, cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)[0], -1, (255, 255, 255), 1)
+        for k, points in enumerate(pieces):
+            p = np.round(np.asarray(points)).astype(np.int32)
+            colour = PIECE_COLOURS[k % len(PIECE_COLOURS)]
+            cv2.polylines(img, [p], False, colour, 2)
+            for q in p[::3]:
+                cv2.circle(img, (int(q[0]), int(q[1])), 2, colour, -1)
+        out.append(img)
+    return np.vstack(out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sequence", default=str(davis.SHARED / "data" / "davis" / "horsejump-high"))
@@ -70,6 +91,8 @@ def main():
     ap.add_argument("--points", type=int, default=50)
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     ap.add_argument("--keys", type=int, default=0, help="keys on the pieces every K frames (0: none)")
+    ap.add_argument("--overlay", help="write a picture of the pieces alone and following here (PNG or JPEG)")
+    ap.add_argument("--overlay-frame", type=int, default=30)
     args = ap.parse_args()
     if not (davis.SHARED / "eval" / "contour_protocol.py").exists():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
@@ -127,6 +150,12 @@ def main():
               f" {spread.mean():5.2f} {np.percentile(spread, 95):5.2f}")
     print("gaps: per contour and frame its largest gap between neighbouring points over its median gap (1: even; "
           "points bunched up make it large), mean and 95th percentile")
+    if args.overlay:
+        f = args.overlay_frame
+        picture = overlay(cv2, np, cv2.imread(frame_paths[f]), masks[f],
+                          [[r[0][f] for r in open_runs], [r[0][f] for r in together[1:]]])
+        cv2.imwrite(args.overlay, picture)
+        print(f"wrote {args.overlay} (frame {f}: the pieces alone above, following the outline below)")
     # Does the confidence flag the lost pieces? Per piece and frame: its share within tolerance against its
     # confidence.
     share, confidence = [], []
