@@ -19,7 +19,7 @@ import argparse
 import sys
 
 import bench_tracking_davis as davis
-from bench_tracking_open_parts import boundary_distance
+from bench_tracking_open_parts import at_points, boundary_distance
 from make_rendered_sequence import SUBJECTS, rendered_sequence
 
 def tie(np, points, vertices, reach=2.0):
@@ -87,12 +87,7 @@ def main():
     ties = tie(np, outline, vertices[0])
     floor = {}
     for f in report:
-        d = boundary_distance(cv2, np, masks[f])
-        h, w = d.shape
-        v = vertices[f][ties[ties >= 0]]
-        x = np.clip(np.round(v[:, 0]).astype(int), 0, w - 1)
-        y = np.clip(np.round(v[:, 1]).astype(int), 0, h - 1)
-        floor[f] = d[y, x]
+        floor[f] = at_points(np, boundary_distance(cv2, np, masks[f]), vertices[f][ties[ties >= 0]])
     print(f"{'floor: tied vertices off outline':30s} {int((ties >= 0).sum()):5d}  " +
           "  ".join(f"{np.median(floor[f]):6.1f} {np.percentile(floor[f], 90):6.1f}" for f in report))
     return 0

@@ -34,21 +34,25 @@ def boundary_distance(cv2, np, mask):
     return cv2.distanceTransform(1 - boundary, cv2.DIST_L2, 5)
 
 
+def at_points(np, image, points):
+    """`image` read at the pixels nearest to `points` (N, 2), clamped to the image."""
+    h, w = image.shape[:2]
+    x = np.clip(np.round(points[:, 0]).astype(int), 0, w - 1)
+    y = np.clip(np.round(points[:, 1]).astype(int), 0, h - 1)
+    return image[y, x]
+
+
 def scores(cv2, np, masks, tracked, tol, skip=()):
     """Per frame 1.. the share of points within tol px of the true boundary and their mean distance (NaN for
     the frames in `skip`)."""
-    h, w = masks[0].shape
     within, mean = [], []
     for f in range(1, len(masks)):
         if f in skip:
             within.append(np.nan), mean.append(np.nan)
             continue
-        d = boundary_distance(cv2, np, masks[f])
-        pts = np.concatenate([t[f] for t in tracked])
-        x = np.clip(np.round(pts[:, 0]).astype(int), 0, w - 1)
-        y = np.clip(np.round(pts[:, 1]).astype(int), 0, h - 1)
-        within.append(float((d[y, x] <= tol).mean()))
-        mean.append(float(d[y, x].mean()))
+        d = at_points(np, boundary_distance(cv2, np, masks[f]), np.concatenate([t[f] for t in tracked]))
+        within.append(float((d <= tol).mean()))
+        mean.append(float(d.mean()))
     return np.array(within), np.array(mean)
 
 

@@ -9,15 +9,16 @@ The 10 contours (the outline scaled 0.6...1, all closed: the costliest kind) are
 cmocap.track_contours (per-frame work shared), on 1 and on 2 threads; the row "1 outline + 9 open" tracks
 the outline and nine open pieces of it instead (the kind of contours the paper draws), and "1 outline + 9
 following" the same with each piece following the outline (track_contours' "follow": the pieces take the
-outline's motion instead of fitting their own, and run no snake, as docs/api.md advises for them); decoding is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips
-the slow reference of one track_contour call per contour. The row "default, LK 21/30/400" is the default
+outline's motion instead of fitting their own, and run no snake, as docs/api.md advises for them); decoding
+is measured under the same CPU affinity (1 or 2 cores) just before. --no-alone skips the slow reference of
+one track_contour call per contour. The row "default, LK 21/30/400" is the default
 with the LK settings used before (window 21 px, 30 iterations, 400 corners per contour), for comparison in
 the same run; "growth at keys only" the default with grow_every_frame=False; "at 1920x1080" the default
 tracked on the clip's own pixels (working_size=0). --set overrides TrackSettings fields of every mode (as in
 bench_tracking_davis.py). Then decoding and the defaults (the ten outlines, the outline with nine open
-pieces, and the same pieces following the outline) alternate --pairs times (each ratio from two runs a second apart; the median is the figure to quote on
-a shared machine, where single runs move by 20-40 %), with a check of how much of its second core the host
-gives before and after them.
+pieces, and the same pieces following the outline) alternate --pairs times (each ratio from two runs a
+second apart; the median is the figure to quote on a shared machine, where single runs move by 20-40 %),
+with a check of how much of its second core the host gives before and after them.
 
 Frames are real footage (DAVIS horsejump-high, upscaled) when ../shared is present, else synthetic texture.
 """
@@ -189,30 +190,25 @@ def main():
                 print(f"  track_contours, {name:31s}: {1e3 * t:7.1f} ms/frame, ratio to decoding {t / decode:5.2f}")
             # The defaults against decoding in adjacent pairs: each ratio from two runs a second apart, so that
             # the host's slow spells (this machine is shared) fall on both sides of most of them.
-            decodes, tracks, mixed_tracks, following_tracks = [], [], [], []
+            pair_sets = (("default", starts), ("1 outline + 9 open", mixed), ("1 outline + 9 following", following))
+            decodes, tracks = [], {name: [] for name, _ in pair_sets}
             gain_before = two_thread_gain() if threads == 2 and args.pairs else None
             use_cores(threads)
             for _ in range(args.pairs):
                 decodes.append(decode_seconds_per_frame(clip)[0])
-                tracks.append(track_seconds_per_frame(provider, starts, default, args.frames))
-                mixed_tracks.append(track_seconds_per_frame(provider, mixed, default, args.frames))
-                following_tracks.append(track_seconds_per_frame(provider, following, default, args.frames,
+                for name, starts_of in pair_sets:
+                    tracks[name].append(track_seconds_per_frame(provider, starts_of, default, args.frames,
                                                                 follower=follower))
             if gain_before is not None:
                 print(f"  host check: a blur on 2 threads runs {gain_before:.2f}x / {two_thread_gain():.2f}x as fast as "
                       "on 1 before / after the pairs (2.00: the host gives both cores)")
                 use_cores(threads)
             if decodes:
-                ratios = [t / d for t, d in zip(tracks, decodes)]
-                print(f"  default against decoding, {len(ratios)} alternating pairs: {ratios_text(ratios)} "
-                      f"(median ms/frame: decode {1e3 * statistics.median(decodes):.1f}, "
-                      f"track {1e3 * statistics.median(tracks):.1f})")
-                mixed_ratios = [t / d for t, d in zip(mixed_tracks, decodes)]
-                print(f"  1 outline + 9 open against the same decoding: {ratios_text(mixed_ratios)} "
-                      f"(median track {1e3 * statistics.median(mixed_tracks):.1f} ms/frame)")
-                following_ratios = [t / d for t, d in zip(following_tracks, decodes)]
-                print(f"  1 outline + 9 following against the same decoding: {ratios_text(following_ratios)} "
-                      f"(median track {1e3 * statistics.median(following_tracks):.1f} ms/frame)")
+                print(f"  {len(decodes)} alternating pairs, median decode {1e3 * statistics.median(decodes):.1f} ms/frame")
+                for name, times in tracks.items():
+                    ratios = [t / d for t, d in zip(times, decodes)]
+                    print(f"  {name} against decoding: {ratios_text(ratios)} "
+                          f"(median track {1e3 * statistics.median(times):.1f} ms/frame)")
             if threads == 1 and not args.no_alone:
                 for name, s in modes:
                     t = track_seconds_per_frame(provider, starts, s, args.frames, together=False)

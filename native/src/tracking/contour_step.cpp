@@ -52,7 +52,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   Points guess = run.before.size() == at_from.size() ? extrapolate_contour(run.before, 0, at_from, 1, 2) : at_from;
   double motion = 0.0, agreement = 1.0, fit = 0.0;
   const bool predicts = s.predict_motion || given;
-  if (given && given->points.size() == at_from.size()) {
+  if (given) {
     if (!run.whole.empty()) run.whole = carried_along(at_from, given->points, run.whole);
     guess = resample_at(given->points, closed, run.shares);
     motion = std::clamp(given->support, 0.0, 1.0);

@@ -107,11 +107,11 @@ ContourPlan plan(const ContourTrack& c) {
   return p;
 }
 
-// A contour's frames tracked so far (its start and what its leg forward reached), by frame.
-std::map<int, TrackedFrame> final_frames(const ContourTrack& c, LegResults& forward) {
-  std::map<int, TrackedFrame> out{{c.start, {c.start, c.points, 1.0, {}}}};
+// A contour's frames tracked so far, in tracking order: its start, then the frames its leg forward reached.
+std::vector<TrackedFrame> reached_frames(const ContourTrack& c, LegResults& forward, cv::Size size) {
+  std::vector<TrackedFrame> out{{c.start, c.points, 1.0, outside_image(c.points, size)}};
   const int dir = direction(c);
-  for (int f = c.start + dir, n_done = 0; n_done < forward.reached; f += dir, ++n_done) out.emplace(f, forward.at(f));
+  for (int f = c.start + dir, n_done = 0; n_done < forward.reached; f += dir, ++n_done) out.push_back(forward.at(f));
   return out;
 }
 
@@ -248,21 +248,15 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   if (going && !later.empty()) {
     for (size_t k : later) {
       const auto parent = static_cast<size_t>(contours[k].follow);
-      carriers[k] = final_frames(contours[parent], forward[parent]);
+      for (TrackedFrame& f : reached_frames(contours[parent], forward[parent], frames.frame_size()))
+        carriers[k].emplace(f.frame, std::move(f));
     }
     going = track_stage(frames, contours, plans, later, carriers, forward, backward, progress, done, total);
   }
 
-  std::vector<std::vector<TrackedFrame>> out(n);
-  const cv::Size size = frames.frame_size();
-  for (size_t k = 0; k < n; ++k) {
-    const ContourTrack& c = contours[k];
-    const int dir = direction(c);
-    out[k].push_back({c.start, c.points, 1.0, outside_image(c.points, size)});
-    // Stopped early: the frames the leg forward reached.
-    for (int f = c.start + dir, n_done = 0; n_done < forward[k].reached; f += dir, ++n_done)
-      out[k].push_back(std::move(forward[k].at(f)));
-  }
+  // (Stopped early: the frames each leg forward reached.)
+  std::vector<std::vector<TrackedFrame>> out;
+  for (size_t k = 0; k < n; ++k) out.push_back(reached_frames(contours[k], forward[k], frames.frame_size()));
   return out;
 }
 

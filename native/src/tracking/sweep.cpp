@@ -208,14 +208,11 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
       if (g != legs_[i].guides.end()) guide = {scale_[i].to_working(g->second.points), g->second.weight};
       GivenMotion given;
       const bool follows = carried(i, to);
-      if (follows && legs_[i].follow >= 0) {
-        const auto parent = static_cast<size_t>(legs_[i].follow);
-        given = {scale_[i].to_working(carried_along(followed_before.at(parent), out[parent]->points, points(i))),
-                 out[parent]->confidence};
-      } else if (follows) {
-        const TrackedFrame& there = legs_[i].carrier.at(to);
-        given = {scale_[i].to_working(carried_along(legs_[i].carrier.at(from).points, there.points, points(i))),
-                 there.confidence};
+      if (follows) {  // by the leg it follows, stepped just before, or by its carrier
+        const int parent = legs_[i].follow;
+        const Points& before = parent >= 0 ? followed_before.at(static_cast<size_t>(parent)) : legs_[i].carrier.at(from).points;
+        const TrackedFrame& there = parent >= 0 ? *out[static_cast<size_t>(parent)] : legs_[i].carrier.at(to);
+        given = {scale_[i].to_working(carried_along(before, there.points, points(i))), there.confidence};
       }
       const bool own_motion = legs_[i].settings.predict_motion && !follows;
       out[i] = in_clip(scale_[i],
