@@ -194,6 +194,10 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def_readwrite("local_radius", &TrackSettings::local_radius,
                      "Radius of the local per-part motion residual as a fraction of the contour's bounding-box "
                      "diagonal; 0 disables it. Default 0.2.")
+      .def_readwrite("local_colours", &TrackSettings::local_colours,
+                     "Boundary search: judge each point's colours by the object's colours near its own part of the "
+                     "contour (learned at the start or key frame, mixed with the whole object's) instead of the whole "
+                     "object's, so that parts of rare colour (a white sock, a dark lower leg) are kept. Default True.")
       .def_readwrite("grow_reach", &TrackSettings::grow_reach,
                      "At start and key frames the region grows into neighbouring clearly object-coloured pixels up "
                      "to this far beyond the contour, as a fraction of its bounding-box diagonal; 0 turns it off. "

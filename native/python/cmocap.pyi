@@ -356,6 +356,7 @@ class TrackSettings:
     follow_brightness: bool      # default True
     colour_band: float           # px, default 25
     background_update: float     # in [0, 1], default 0.5
+    local_colours: bool          # default True: each part's own object colours in the boundary search
     segment_band: float          # px, default 12
     grabcut_iterations: int      # default 2
     segment_max_pixels: float    # pixels, default 150000

@@ -18,6 +18,10 @@ constexpr float kLogRatioClip = 3.0f;
 // Object colours are learned this far inside the key contour, fresh background colours from this far outside
 // the prediction (px): the prediction may be off by a few px, and boundary pixels mix both colours.
 constexpr double kInset = 2.0, kKeyNear = 4.0, kFreshNear = 6.0;
+// The object's colours near each part (LocalColours): windows of about this much outline, taking the inside
+// this far from it, mixed with the whole inside's counted as this many pixels (px; docs/benchmarks.md,
+// "Local colours").
+constexpr double kLocalWindow = 60.0, kLocalReach = 30.0, kLocalPrior = 4000.0;
 // Samples each side of a chosen boundary that judge whether it separates the colours (px).
 constexpr int kSupportSamples = 6;
 // Boundary samples (4 per point) each point may move along when a loop is rebuilt: 4 points' spacing.
@@ -128,15 +132,38 @@ ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, con
   return learn_colour_model(bgr, points, kInset, kKeyNear, s.colour_band);
 }
 
+LocalColours learn_boundary_local_colours(const cv::Mat& bgr, const Points& points, const ColourModel& model) {
+  return learn_local_colours(bgr, points, model.inside, kLocalWindow, kLocalReach, kInset, kLocalPrior);
+}
+
 namespace {
+
+// The log-ratio tables of a search: one per window of consecutive points (a single window from point 0
+// when the object's colours are the whole inside's).
+struct PartTables {
+  std::vector<int> first;  // window w holds points first[w] .. first[w + 1] - 1
+  std::vector<LogRatioTable> tables;
+};
+
+// The colour evidence (clipped log ratios) at the sample positions (one row per point), each point's from its
+// window's table.
+cv::Mat sample_parts(const PartTables& parts, const cv::Mat& image, const cv::Mat& map_x, const cv::Mat& map_y) {
+  cv::Mat q(map_x.size(), CV_32F);
+  for (size_t w = 0; w < parts.first.size(); ++w) {
+    const int a = parts.first[w], b = w + 1 < parts.first.size() ? parts.first[w + 1] : q.rows;
+    if (a < b)
+      sample_outside_log_ratio(parts.tables[w], image, map_x.rowRange(a, b), map_y.rowRange(a, b)).copyTo(q.rowRange(a, b));
+  }
+  return q;
+}
 
 // `points` when no two of its edges cross, else untangled (loops would turn the normals inside out).
 Points untangled(const Points& points, const TrackSettings& s) {
   return is_simple(points) ? points : untangle_contour(points, s.spacing_weight, s.even_spacing);
 }
 
-// One search of +-range_px along the normals of `predicted` with the log-ratio table `colours`.
-BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const LogRatioTable& colours,
+// One search of +-range_px along the normals of `predicted` with the log-ratio tables `colours`.
+BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const PartTables& colours,
                            const TrackSettings& s, double range_px, double gain) {
   BoundarySearch out;
   out.points = predicted;
@@ -168,7 +195,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
     }
   }
   const cv::Mat image = bgr(box);
-  cv::Mat q = sample_outside_log_ratio(colours, image, map_x, map_y);
+  cv::Mat q = sample_parts(colours, image, map_x, map_y);
   // Samples off the frame carry no evidence (clamping would make the frame's edge look like the object's).
   cv::Mat off_frame(n, k_count, CV_8U, cv::Scalar(0));
   for (int i = 0; i < n; ++i)
@@ -255,15 +282,23 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Lo
 }  // namespace
 
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
-                               const TrackSettings& s, double gain) {
+                               const TrackSettings& s, double gain, const LocalColours* local) {
   if (key_model.empty()) return {predicted, 0.0, false};
   // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
   // by a few px only, which changes a 6-25 px band's colours little.
   const Points prior = untangled(predicted, s);
   const ColourModel model =
       blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band, gain), s.background_update);
-  LogRatioTable colours(model, kLogRatioClip);
-  colours.set_gain(gain);
+  PartTables colours;
+  if (local && !local->empty() && local->points == static_cast<int>(prior.size())) {
+    const std::vector<float> log_outside = log_probabilities(model.outside);  // once for every window
+    colours.first = local->first;
+    for (const auto& log_inside : local->log_inside) colours.tables.emplace_back(log_outside, log_inside, kLogRatioClip);
+  } else {
+    colours.first = {0};
+    colours.tables.emplace_back(model, kLogRatioClip);
+  }
+  for (auto& table : colours.tables) table.set_gain(gain);
   const BoundarySearch first = search_once(bgr, prior, colours, s, s.search_range, gain);
   // The first pass searched along the prediction's normals, which are off where the prediction's shape is
   // wrong; short passes along the normals of what was found correct that.

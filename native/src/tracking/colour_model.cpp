@@ -86,6 +86,49 @@ ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double 
   return model;
 }
 
+LocalColours learn_local_colours(const cv::Mat& bgr, const Points& points, const cv::Mat& whole_inside,
+                                 double window_arc, double reach, double inset, double prior) {
+  LocalColours local;
+  const int n = static_cast<int>(points.size());
+  const LearningView view = learning_view(bgr, points, 0.0);  // the inside only: no band around it
+  if (view.empty() || whole_inside.empty() || n < 3) return local;
+  cv::Mat core;
+  if (inset > 0.0) cv::erode(view.inside, core, disc_element(inset / view.step)); else core = view.inside;
+  const int windows = std::clamp(static_cast<int>(std::lround(arc_length(points, true) / window_arc)), 1, std::max(1, n / 5));
+  const double prior_counts = prior / (static_cast<double>(view.step) * view.step);  // in learning pixels
+  const int width = std::max(1, static_cast<int>(std::lround(2.0 * reach / view.step)));
+  const int channels[] = {0, 1, 2};
+  const int sizes[] = {kBins, kBins, kBins};
+  const float range[] = {0.0f, 256.0f};
+  const float* ranges[] = {range, range, range};
+  local.points = n;
+  cv::Mat near(core.size(), CV_8U);
+  for (int w = 0; w < windows; ++w) {
+    const int a = w * n / windows, b = (w + 1) * n / windows;
+    // The inside within reach of the window's stretch of outline (to the next window's first point).
+    std::vector<cv::Point> stretch(view.polyline.begin() + a, view.polyline.begin() + b);
+    stretch.push_back(view.polyline[static_cast<size_t>(b % n)]);
+    near.setTo(0);
+    cv::polylines(near, std::vector<std::vector<cv::Point>>{stretch}, false, 255, width);
+    near &= core;
+    cv::Mat counts;
+    cv::calcHist(&view.image, 1, channels, near, counts, 3, sizes, ranges);
+    cv::Mat mixed;
+    cv::addWeighted(counts, 1.0, whole_inside, prior_counts, 0.0, mixed);
+    mixed /= cv::sum(counts)[0] + prior_counts;
+    local.first.push_back(a);
+    local.log_inside.push_back(log_probabilities(mixed));
+  }
+  return local;
+}
+
+std::vector<float> log_probabilities(const cv::Mat& histogram) {
+  std::vector<float> out(histogram.total());
+  const float* h = histogram.ptr<float>();
+  for (size_t k = 0; k < out.size(); ++k) out[k] = std::log(h[k] + kFloor);
+  return out;
+}
+
 cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
                            double gain) {
   const LearningView view = learning_view(bgr, points, band_far, gain);
@@ -122,6 +165,13 @@ LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
   if (model.empty()) return;
   table_ = ratio_table(model);
   for (auto& v : table_) v = std::clamp(v, -clip, clip);
+}
+
+LogRatioTable::LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip) {
+  set_gain(1.0);
+  if (log_outside.size() != log_inside.size() || log_outside.size() != static_cast<size_t>(kBins * kBins * kBins)) return;
+  table_.resize(log_outside.size());
+  for (size_t k = 0; k < table_.size(); ++k) table_[k] = std::clamp(log_outside[k] - log_inside[k], -clip, clip);
 }
 
 void LogRatioTable::set_gain(double gain) {

@@ -57,6 +57,7 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
   if (!s.graph_cut) {
     model.colours = learn_boundary_colours(bgr, points, s);
     model.object_ratio = LogRatioTable(model.colours, std::numeric_limits<float>::max());
+    if (s.local_colours && !model.colours.empty()) model.local = learn_boundary_local_colours(bgr, points, model.colours);
     return model;
   }
   const cv::Rect box = contour_box(points, 4.0, bgr.size());
@@ -77,7 +78,7 @@ Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, c
   Refinement out;
   out.points = predicted;
   if (!s.graph_cut) {
-    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s, gain);
+    const BoundarySearch b = search_boundary(bgr, predicted, model.colours, s, gain, &model.local);
     return {b.points, b.agreement, b.ok};
   }
   const double band_px = std::max(1.0, s.segment_band);

@@ -27,11 +27,16 @@ Points untangle_contour(const Points& points, double spacing_weight, double even
 // or key frame): inside and the band up to settings.colour_band px around it.
 ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& settings);
 
+// The object's colours near each part of the closed contour `points` (LocalColours), learned with the
+// whole inside's `model` (learn_boundary_colours) where the contour is known to be right.
+LocalColours learn_boundary_local_colours(const cv::Mat& bgr, const Points& points, const ColourModel& model);
+
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; `model` the object's colours learned
 // where the contour was known (start or key frame). The model's outside colours are blended with this
 // frame's (settings.background_update) before the search. `gain`: how much brighter `bgr` is than the
-// model's frame (brightness.hpp); its colours are compared as they would be there.
+// model's frame (brightness.hpp); its colours are compared as they would be there. With `local` (learned
+// for a contour of as many points), each point's object colours are its window's.
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
-                               const TrackSettings& settings, double gain = 1.0);
+                               const TrackSettings& settings, double gain = 1.0, const LocalColours* local = nullptr);
 
 }  // namespace cmocap

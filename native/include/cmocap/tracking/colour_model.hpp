@@ -35,6 +35,28 @@ cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band
 // so that background appearing later (the object moved on) is known. weight in [0, 1].
 ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight);
 
+// The object's colours near each part of a closed contour (Video SnapCut's local classifiers, Bai et al.,
+// SIGGRAPH 2009): per window of consecutive points, the colours of the inside within reach of the window's
+// stretch of outline, mixed with the whole inside's. A part whose colours are rare in the whole object (a
+// white sock, a dark hoof) is common in its own window. Only the inside is local: the object's parts keep
+// their colours as it moves, while the background next to each part changes.
+struct LocalColours {
+  std::vector<int> first;                      // window w holds points first[w] .. first[w + 1] - 1 (the last: to the end)
+  std::vector<std::vector<float>> log_inside;  // per window and colour cell: log of the (floored) probability
+  int points = 0;                              // of the contour it was learned for
+  bool empty() const { return first.empty(); }
+};
+
+// Learns LocalColours of the closed contour `points` in `bgr`: windows of about `window_arc` px of outline
+// (at least 5 points each), each taking the inside (eroded by `inset` px) within `reach` px of its stretch,
+// mixed with `whole_inside` (a normalised histogram of the whole inside) counted as `prior` px. Empty when
+// the contour's box is too small.
+LocalColours learn_local_colours(const cv::Mat& bgr, const Points& points, const cv::Mat& whole_inside,
+                                 double window_arc, double reach, double inset, double prior);
+
+// log(p + floor) per cell of a normalised histogram (the halves of the log ratios LogRatioTable holds).
+std::vector<float> log_probabilities(const cv::Mat& histogram);
+
 // The model's log ratio per colour cell (outside_log_ratio's values), clipped to +-clip: made once, sampled
 // by many searches. Colours are looked up in the model's frame's brightness: those of a frame `gain` times
 // as bright are mapped back first (set_gain, brightness.hpp), at no extra cost per lookup.
@@ -42,6 +64,8 @@ class LogRatioTable {
  public:
   LogRatioTable() { set_gain(1.0); }  // empty
   LogRatioTable(const ColourModel& model, float clip);
+  // From the halves: log_probabilities of the surroundings and of the object (a LocalColours window's).
+  LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip);
   bool empty() const { return table_.empty(); }
   // Colours looked up from now on come from a frame `gain` (> 0) times as bright as the model's.
   void set_gain(double gain);

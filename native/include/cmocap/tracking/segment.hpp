@@ -28,6 +28,7 @@ struct AppearanceModel {
   cv::Mat foreground;  // GrabCut model (1 x 65 CV_64F); empty when it could not be learned
   ColourModel colours; // boundary search model
   LogRatioTable object_ratio;  // its log ratios, unclipped (region growth), made once per key
+  LocalColours local;          // boundary search with settings.local_colours: the object's colours near each part
 };
 
 // Learns the inside colours of the closed contour `points` in the 8-bit BGR frame `bgr`.

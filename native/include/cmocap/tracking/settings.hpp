@@ -105,6 +105,12 @@ struct TrackSettings {
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
   double background_update = 0.5;
+  // Boundary search: each point judges colours by the object's colours near its own part of the contour
+  // (the inside within 30 px of each window of about 60 px of outline at the start or key frame, mixed with
+  // the whole inside's counted as 4000 px) instead of the whole object's. A part whose colours are rare in
+  // the whole object (a white sock, a dark lower leg) is then not cut off as surroundings. Measured better
+  // on DAVIS and on the rendered subjects (docs/benchmarks.md, "Local colours"). Default true.
+  bool local_colours = true;
   // With the boundary search (graph_cut off): at a start or key frame, the contour's region grows into
   // neighbouring pixels whose colour is much more the object's than the surroundings' (log ratio below
   // -grow_threshold, nats), up to grow_reach (fraction
