@@ -251,7 +251,7 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Cost of neighbouring offsets differing, 1/px^2. Default 0.3.")
       .def_readwrite("search_depth", &TrackSettings::search_depth,
                      "Colour evidence is read up to this far beyond the prediction (and not past the predicted "
-                     "region's far side), px; 0: the whole search range. Default 0.")
+                     "region's far side), px; 0: the whole search range. Default 12.")
       .def_readwrite("colour_band", &TrackSettings::colour_band,
                      "Surroundings' colours are learned up to this far outside the contour, px. Default 25.")
       .def_readwrite("background_update", &TrackSettings::background_update,

@@ -347,7 +347,7 @@ class TrackSettings:
     search_edge_contrast: float  # grey levels per px, default 40
     search_prior_weight: float   # 1/px^2, default 0.02
     search_smoothness: float     # 1/px^2, default 0.3
-    search_depth: float          # px, default 0: the whole search range
+    search_depth: float          # px, default 12 (0: the whole search range)
     grow_reach: float            # fraction of the bounding-box diagonal, default 0.1 (0: no region growth)
     grow_threshold: float        # nats, default 1.0
     grow_min_area: float         # fraction of the enclosed area, default 0.01

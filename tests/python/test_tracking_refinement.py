@@ -12,7 +12,7 @@ def test_boundary_search_settings_have_documented_defaults():
     assert s.graph_cut is False
     assert (s.search_range, s.search_refine_range, s.search_refine_passes) == (15.0, 5.0, 2)
     assert (s.search_edge_weight, s.search_edge_contrast) == (3.0, 40.0)
-    assert (s.search_prior_weight, s.search_smoothness, s.search_depth) == (0.02, 0.3, 0.0)
+    assert (s.search_prior_weight, s.search_smoothness, s.search_depth) == (0.02, 0.3, 12.0)
     assert (s.colour_band, s.background_update) == (25.0, 0.5)
 
 

@@ -97,10 +97,11 @@ struct TrackSettings {
   // How far the colour evidence is read beyond the prediction, px: a candidate boundary is judged by the
   // samples between it and the prediction plus search_depth px on either side, and each normal's samples stop
   // where it leaves the predicted region inwards (a thin part's far side) or enters it outwards (a
-  // neighbouring part). 0 (default): the whole +-range on every normal. 8 keeps thin parts whose far side
-  // looks like the surroundings (a synthetic leg; one DAVIS step from the truth 0.868 -> 0.882), but tracked
-  // on DAVIS it gains only within noise and lowers the worst frames (docs/benchmarks.md): not the default.
-  double search_depth = 0.0;
+  // neighbouring part); 0: the whole +-range on every normal. Thin parts whose far side looks like the
+  // surroundings are then kept (a synthetic leg). Default 12: with local_colours, measured better on DAVIS,
+  // the rendered subjects and the perturbed clips (docs/benchmarks.md, "Local colours"); without them it
+  // gained only within noise.
+  double search_depth = 12.0;
   // Surroundings' colours: learned up to colour_band px outside the key contour, then blended in each frame
   // with those around the prediction by this weight (background the object moves onto), px and in [0, 1].
   double colour_band = 25.0;
