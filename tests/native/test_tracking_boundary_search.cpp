@@ -213,6 +213,7 @@ LeggedDisc legged_disc() {
 TEST(BoundarySearch, KeepsAThinPartWhoseFarSideLooksLikeTheSurroundings) {
   const LeggedDisc scene = legged_disc();
   cmocap::TrackSettings s;
+  EXPECT_EQ(s.search_depth, 12.0);  // the default, tried below after 8 px
   s.search_depth = 8.0;
   // Colours from the disc alone: the leg's grey is unseen, neither object nor surroundings.
   const cmocap::ColourModel model = cmocap::learn_boundary_colours(scene.image, ellipse(kCentre, kRadius, kRadius, 80), s);
@@ -231,6 +232,9 @@ TEST(BoundarySearch, KeepsAThinPartWhoseFarSideLooksLikeTheSurroundings) {
       EXPECT_LT(glm::distance(r.points[i], scene.outline[i]), 1.5) << "point " << i;
     }
   }
+  // With the default depth the leg stays too.
+  s.search_depth = cmocap::TrackSettings().search_depth;
+  EXPECT_GT(lowest(cmocap::search_boundary(scene.image, scene.outline, model, s).points), leg_end - 14.0);
   // Reading the whole range (search_depth 0, the earlier search), the surroundings beyond the leg cut half of
   // it off.
   s.search_depth = 0.0;
