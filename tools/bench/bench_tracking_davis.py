@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey] [--occluder-width SHARE]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise] [--occluder-width SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
@@ -25,7 +25,8 @@ of the clip, removed from the masks where it hides the object (a tree or pole be
 `zoom` magnifies the middle 70 % of every frame back to the frame's size (the subject 1.43x larger in pixels,
 partly out of frame at times); `shrink` scales every frame to 60 % about its centre and fills the rest by
 repeating the frame's border pixels (the subject 0.6x smaller in pixels); `grey` makes every frame grey
-(three equal channels: black-and-white footage).
+(three equal channels: black-and-white footage); `blur` blurs every frame along x over 9 px (motion blur);
+`noise` adds Gaussian noise of 12 grey levels (a dim scene's sensor noise).
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -164,6 +165,10 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
                                       cv2.BORDER_CONSTANT, value=0)
         elif kind == "grey":  # black-and-white footage: three equal channels
             image = cv2.cvtColor(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), cv2.COLOR_GRAY2BGR)
+        elif kind == "blur":  # a horizontal motion blur 9 px long (a panning camera, a slow shutter)
+            image = cv2.blur(image, (9, 1))
+        elif kind == "noise":  # sensor noise of a dim scene: Gaussian, 12 grey levels
+            image = np.clip(image + rng.normal(0.0, 12.0, image.shape), 0, 255).astype(np.uint8)
         cv2.imwrite(str(out / "frames" / f.name), image, [cv2.IMWRITE_JPEG_QUALITY, 95])
         cv2.imwrite(str(out / "masks" / m.name), mask)
     return str(out)
@@ -231,7 +236,7 @@ def main():
     ap.add_argument("--no-baselines", action="store_true")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey"],
+    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise"],
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
