@@ -213,6 +213,9 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Occluders: when a frame's region keeps less than this share of the area of the contour as it "
                      "was when last as large (moved on by the global motion), the clearly object-coloured parts "
                      "inside that contour are joined back; 0 turns it off. Default 0.8.")
+      .def_readwrite("reacquire_frames", &TrackSettings::reacquire_frames,
+                     "Frames the remembered contour is kept without a region as large to renew it (moved on by the "
+                     "global motion only, it drifts); then the current contour replaces it. 0: no limit. Default 30.")
       .def_readwrite("follow_brightness", &TrackSettings::follow_brightness,
                      "Closed contours with segment: follow each frame's brightness gain against the start or key "
                      "frame (median ratio of consecutive frames' grey values, shrunk to 160 px) and undo it before "

@@ -353,6 +353,7 @@ class TrackSettings:
     grow_min_area: float         # fraction of the enclosed area, default 0.01
     grow_every_frame: bool       # default True
     reacquire_ratio: float       # dimensionless in (0, 1), default 0.8 (0: off)
+    reacquire_frames: int        # frames, default 30 (0: no limit)
     follow_brightness: bool      # default True
     colour_band: float           # px, default 25
     background_update: float     # in [0, 1], default 0.5

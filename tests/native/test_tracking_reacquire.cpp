@@ -138,3 +138,54 @@ TEST(Reacquire, TrackingKeepsTheWholeBodyThroughAPostSweepingAcrossIt) {
   const auto lost = cmocap::track_range(frames, 0, last, ellipse(80), {}, true, s);
   EXPECT_LT(overlap_with_body(lost.back().points), 0.75);
 }
+
+namespace {
+
+// The body whole at frame 0, then only its part right of x = 124 (the rest background: it turned away), and
+// from frame `patch_from` on a separate object-coloured patch where its left end was (x < 100), 24 px of
+// background away from the part, further than the growth reaches.
+std::vector<cv::Mat> part_then_patch(int count, int patch_from) {
+  const cv::Mat whole = scene(false), background = tracking_scenes::texture(kSize, {170, 160, 60}, 40.0, 1);
+  cv::Mat gone = body_mask(), patch = body_mask();
+  gone(cv::Rect(124, 0, kSize.width - 124, kSize.height)).setTo(0);
+  patch(cv::Rect(100, 0, kSize.width - 100, kSize.height)).setTo(0);
+  cv::Mat part = whole.clone(), with_patch;
+  background.copyTo(part, gone);
+  with_patch = part.clone();
+  whole.copyTo(with_patch, patch);
+  std::vector<cv::Mat> frames{whole};
+  for (int t = 1; t < count; ++t) frames.push_back(t < patch_from ? part : with_patch);
+  return frames;
+}
+
+double share_inside_patch(const Points& p) {
+  cv::Mat patch = body_mask();
+  patch(cv::Rect(100, 0, kSize.width - 100, kSize.height)).setTo(0);
+  return static_cast<double>(cv::countNonZero(filled(p) & patch)) / cv::countNonZero(patch);
+}
+
+}  // namespace
+
+TEST(Reacquire, ARememberedContourNotRenewedForReacquireFramesIsForgotten) {
+  cmocap::TrackSettings s;
+  ASSERT_EQ(s.reacquire_frames, 30);
+  cmocap::InMemoryFrames frames(part_then_patch(40, 35));
+  const int last = frames.frame_count() - 1;
+  // The whole body was last seen 34 frames before the patch appears: the patch is not taken for its left end.
+  const auto kept = cmocap::track_range(frames, 0, last, ellipse(80), {}, true, s);
+  ASSERT_EQ(static_cast<int>(kept.size()), last + 1);
+  EXPECT_LT(share_inside_patch(kept.back().points), 0.05);
+  EXPECT_LT(share_inside_patch(kept[34].points), 0.05);
+  // Remembered for as long as the run lasts, the old outline brings the patch in by a bridge.
+  s.reacquire_frames = 0;
+  const auto joined = cmocap::track_range(frames, 0, last, ellipse(80), {}, true, s);
+  EXPECT_GT(share_inside_patch(joined.back().points), 0.8);
+  // Within the limit it is joined too (the memory is what brings parts back after an occluder), until the
+  // memory, not renewed, is 30 frames old.
+  s.reacquire_frames = 30;
+  cmocap::InMemoryFrames soon(part_then_patch(40, 20));
+  const auto early = cmocap::track_range(soon, 0, last, ellipse(80), {}, true, s);
+  EXPECT_GT(share_inside_patch(early[20].points), 0.8);
+  EXPECT_GT(share_inside_patch(early[30].points), 0.8);
+  EXPECT_LT(share_inside_patch(early.back().points), 0.05);
+}

@@ -27,6 +27,7 @@ def test_growth_settings_have_documented_defaults():
     s = cmocap.TrackSettings()
     assert (s.grow_reach, s.grow_threshold, s.grow_min_area, s.grow_every_frame) == (0.1, 1.0, 0.01, True)
     assert s.reacquire_ratio == 0.8
+    assert s.reacquire_frames == 30
 
 
 def test_tracking_recovers_the_leg_only_with_growth():

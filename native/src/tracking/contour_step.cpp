@@ -37,6 +37,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
     }
   }
   run.whole = run.current;
+  run.whole_age = 0;
   run.shares = arc_shares(run.current, run.closed);
   const int n = static_cast<int>(points.size());
   if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
@@ -87,8 +88,9 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       // remembered contour is replaced only by one as large (within 2 %), so that parts an occluder covers a
       // little more each frame stay remembered (its global motion follows the object's scale).
       const double now = std::abs(signed_area(guess)), remembered = std::abs(signed_area(run.whole));
-      if (now >= 0.98 * remembered)
-        run.whole = guess;
+      const bool stale = s.reacquire_frames > 0 && ++run.whole_age > s.reacquire_frames;
+      if (now >= 0.98 * remembered || stale)
+        run.whole = guess, run.whole_age = 0;
       else if (now < s.reacquire_ratio * remembered)
         guess = reacquire_parts(to.bgr(), guess, run.whole, *object_ratio, s).points;
     }

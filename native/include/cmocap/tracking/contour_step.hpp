@@ -24,6 +24,7 @@ struct ContourRun {
   SideColours sides;      // open contours: the colours either side, learned there too
   SnakeSystem snake;      // made once for the contour's size
   Points whole;           // closed contours: the contour when its region was last this large, moved on by the global motion since
+  int whole_age = 0;      // steps since `whole` was last renewed
   double gain = 1.0;      // how much brighter the current frame is than the one the colours were learned in
   std::vector<double> shares;  // each point's share of the contour's length where the run was (re)started
 };

@@ -132,6 +132,11 @@ struct TrackSettings {
   // refinement kept one side of an occluder that split the object; parts re-emerging behind it are found
   // again). Dimensionless in (0, 1); 0 turns it off.
   double reacquire_ratio = 0.8;
+  // How many frames the remembered contour is kept without a region as large to renew it (frames; 0 or less:
+  // as long as the run lasts). Moved on only by the global motion, it drifts from the object and, stale, takes
+  // in look-alike things far from it; then it is replaced by the current contour. A post crossing the DAVIS
+  // horse keeps it unrenewed for over 20 frames (docs/benchmarks.md, "A stale occluder memory").
+  int reacquire_frames = 30;
   // Brightness changes (clouds, auto exposure, flicker): each frame's gain against the frame the colours
   // were learned in (the start or key frame) is followed from frame to frame (the median ratio of the two
   // frames' grey values, shrunk to 160 px; brightness.hpp) and undone before colours are compared with the
