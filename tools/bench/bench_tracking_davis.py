@@ -5,12 +5,14 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
-        [--variant reversed|every2|reversed-every2|every3|reversed-every3] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise] [--occluder-width SHARE]
+        [--variant reversed|every2|reversed-every2|every3|reversed-every3|pingpong] [--size WxH]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin]
+        [--occluder-width SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
-per step, a galloping animal). The variant
+per step, a galloping animal); `pingpong` plays it forward and then back to frame 0 (99 frames: a longer clip,
+where drift has twice the time to build up, ending where it began). The variant
 is a temporary folder of links to the sequence's files, renumbered. --size resamples the frames (bicubic)
 and masks (nearest) to another resolution, e.g. 1920x1080, to check that the tracker's results hold there
 (the protocol's tolerance grows with the image diagonal).
@@ -26,7 +28,10 @@ of the clip, removed from the masks where it hides the object (a tree or pole be
 partly out of frame at times); `shrink` scales every frame to 60 % about its centre and fills the rest by
 repeating the frame's border pixels (the subject 0.6x smaller in pixels); `grey` makes every frame grey
 (three equal channels: black-and-white footage); `blur` blurs every frame along x over 9 px (motion blur);
-`noise` adds Gaussian noise of 12 grey levels (a dim scene's sensor noise).
+`noise` adds Gaussian noise of 12 grey levels (a dim scene's sensor noise); `roll` rotates each frame about its
+centre by an angle growing from 0 at the first frame to 20 degrees at the last (a camera rolling), `zoomin`
+magnifies it about its centre by a factor growing from 1 to 1.5 (a camera zooming in, an animal coming closer;
+the subject partly leaves the frame).
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -75,6 +80,8 @@ def variant_sequence(seq_dir, variant, workdir):
         order.reverse()
     if variant.endswith(("every2", "every3")):
         order = order[::int(variant[-1])]
+    if variant == "pingpong":  # forward, then back to the start: twice as long, the start's pose at the end
+        order = order + order[-2::-1]
     out = pathlib.Path(workdir) / f"{seq.name}-{variant}"
     for sub, files in (("frames", frames), ("masks", masks)):
         (out / sub).mkdir(parents=True)
@@ -163,6 +170,15 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
                                        cv2.BORDER_REPLICATE)
             mask = cv2.copyMakeBorder(cv2.resize(mask, (sw, sh), interpolation=cv2.INTER_NEAREST), *pads,
                                       cv2.BORDER_CONSTANT, value=0)
+        elif kind in ("roll", "zoomin"):
+            # The camera rolling (0 to 20 degrees about the frame's centre) or zooming in (1x to 1.5x) over the
+            # clip: the motion changes steadily, not once (borders reflected; the mask's cut off where it leaves).
+            h, w = mask.shape
+            s = k / max(len(frames) - 1, 1)
+            warp = cv2.getRotationMatrix2D((0.5 * (w - 1), 0.5 * (h - 1)), 20.0 * s if kind == "roll" else 0.0,
+                                           1.0 if kind == "roll" else 1.0 + 0.5 * s)
+            image = cv2.warpAffine(image, warp, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
+            mask = cv2.warpAffine(mask, warp, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
         elif kind == "grey":  # black-and-white footage: three equal channels
             image = cv2.cvtColor(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), cv2.COLOR_GRAY2BGR)
         elif kind == "blur":  # a horizontal motion blur 9 px long (a panning camera, a slow shutter)
@@ -234,9 +250,10 @@ def main():
     ap.add_argument("--plot", default=str(ROOT / "docs" / "images" / "tracking_davis_f.png"))
     ap.add_argument("--json", help="write the full results here")
     ap.add_argument("--no-baselines", action="store_true")
-    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3"])
+    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise"],
+    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
+                             "roll", "zoomin"],
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
