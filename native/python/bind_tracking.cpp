@@ -198,6 +198,10 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Boundary search: judge each point's colours by the object's colours near its own part of the "
                      "contour (learned at the start or key frame, mixed with the whole object's) instead of the whole "
                      "object's, so that parts of rare colour (a white sock, a dark lower leg) are kept. Default True.")
+      .def_readwrite("stretch_colours", &TrackSettings::stretch_colours,
+                     "Faded colours: when most pixels near the contour at the start or key frame are within 30 grey "
+                     "levels of grey, put every colour up to 4 times further from its grey before it is binned, so "
+                     "that object and surroundings do not share the cells along the grey axis. Default True.")
       .def_readwrite("grow_reach", &TrackSettings::grow_reach,
                      "At start and key frames the region grows into neighbouring clearly object-coloured pixels up "
                      "to this far beyond the contour, as a fraction of its bounding-box diagonal; 0 turns it off. "

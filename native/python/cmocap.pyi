@@ -358,6 +358,7 @@ class TrackSettings:
     colour_band: float           # px, default 25
     background_update: float     # in [0, 1], default 0.5
     local_colours: bool          # default True: each part's own object colours in the boundary search
+    stretch_colours: bool        # default True: faded colours stretched away from grey before they are binned
     segment_band: float          # px, default 12
     grabcut_iterations: int      # default 2
     segment_max_pixels: float    # pixels, default 150000

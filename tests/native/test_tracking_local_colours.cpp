@@ -60,7 +60,7 @@ TEST(LocalColours, WindowsCoverThePointsInOrderAndHoldTheirPartsColours) {
   const Points truth = body_with_leg();
   const cmocap::ColourModel whole = cmocap::learn_colour_model(image, truth, 2.0, 4.0, 25.0);
   ASSERT_FALSE(whole.empty());
-  const cmocap::LocalColours local = cmocap::learn_local_colours(image, truth, whole.inside, 60.0, 30.0, 2.0, 4000.0);
+  const cmocap::LocalColours local = cmocap::learn_local_colours(image, truth, whole, 60.0, 30.0, 2.0, 4000.0);
   // About 590 px of outline in windows of about 60 px: 10 windows from point 0, in order.
   ASSERT_EQ(local.first.size(), 10u);
   ASSERT_EQ(local.log_inside.size(), 10u);
@@ -94,8 +94,8 @@ TEST(LocalColours, TablesFromTheHalvesMatchTheModelsTable) {
 TEST(LocalColours, ContoursOffTheFrameOrWithoutAWholeModelHaveNone) {
   const cv::Mat image = scene();
   const cmocap::ColourModel whole = cmocap::learn_colour_model(image, body_with_leg(), 2.0, 4.0, 25.0);
-  EXPECT_TRUE(cmocap::learn_local_colours(image, {{-90, -90}, {-40, -90}, {-60, -40}}, whole.inside, 60.0, 30.0, 2.0, 4000.0).empty());
-  EXPECT_TRUE(cmocap::learn_local_colours(image, body_with_leg(), cv::Mat(), 60.0, 30.0, 2.0, 4000.0).empty());
+  EXPECT_TRUE(cmocap::learn_local_colours(image, {{-90, -90}, {-40, -90}, {-60, -40}}, whole, 60.0, 30.0, 2.0, 4000.0).empty());
+  EXPECT_TRUE(cmocap::learn_local_colours(image, body_with_leg(), cmocap::ColourModel{}, 60.0, 30.0, 2.0, 4000.0).empty());
 }
 
 // The search from a prediction 2 px off: with the whole object's colours the dark leg looks like the dark band

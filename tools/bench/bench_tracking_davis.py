@@ -6,8 +6,8 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3|pingpong] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin]
-        [--occluder-width SHARE]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate]
+        [--occluder-width SHARE] [--saturation SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
 the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
@@ -31,7 +31,8 @@ repeating the frame's border pixels (the subject 0.6x smaller in pixels); `grey`
 `noise` adds Gaussian noise of 12 grey levels (a dim scene's sensor noise); `roll` rotates each frame about its
 centre by an angle growing from 0 at the first frame to 20 degrees at the last (a camera rolling), `zoomin`
 magnifies it about its centre by a factor growing from 1 to 1.5 (a camera zooming in, an animal coming closer;
-the subject partly leaves the frame).
+the subject partly leaves the frame); `desaturate` keeps --saturation of each pixel's HSV saturation (default 0.3:
+faded colours, between the clip as it is and `grey`).
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -128,7 +129,7 @@ def occluded(image, mask, k, count, share):
     return image, mask
 
 
-def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
+def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation=0.3):
     """A copy of seq_dir with every frame (and mask) perturbed by `kind` (see --perturb), reproducibly."""
     import cv2
     import numpy as np
@@ -179,6 +180,10 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05):
                                            1.0 if kind == "roll" else 1.0 + 0.5 * s)
             image = cv2.warpAffine(image, warp, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
             mask = cv2.warpAffine(mask, warp, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
+        elif kind == "desaturate":  # faded colours (dusk, haze, old film): saturation scaled by `saturation`
+            hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV).astype(np.float32)
+            hsv[:, :, 1] *= saturation
+            image = cv2.cvtColor(hsv.astype(np.uint8), cv2.COLOR_HSV2BGR)
         elif kind == "grey":  # black-and-white footage: three equal channels
             image = cv2.cvtColor(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY), cv2.COLOR_GRAY2BGR)
         elif kind == "blur":  # a horizontal motion blur 9 px long (a panning camera, a slow shutter)
@@ -253,10 +258,12 @@ def main():
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
     ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
-                             "roll", "zoomin"],
+                             "roll", "zoomin", "desaturate"],
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
+    ap.add_argument("--saturation", type=float, default=0.3,
+                    help="--perturb desaturate: the share of each pixel's saturation kept")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     ap.add_argument("--drawn-start", metavar="K:PX", help="frame 0's contour clicked at K points, each off by up to PX px")
     ap.add_argument("--keys-from-masks", action="store_true",
@@ -273,7 +280,8 @@ def main():
     if args.size:
         args.sequence = resized_sequence(args.sequence, tuple(int(v) for v in args.size.split("x")), workdir.name)
     if args.perturb:
-        args.sequence = perturbed_sequence(args.sequence, args.perturb, workdir.name, occluder=args.occluder_width)
+        args.sequence = perturbed_sequence(args.sequence, args.perturb, workdir.name, occluder=args.occluder_width,
+                                           saturation=args.saturation)
     sys.path.insert(0, str(SHARED / "eval"))
     import contour_protocol as cp
     import numpy as np

@@ -129,11 +129,11 @@ Points untangle_contour(const Points& points, double spacing_weight, double even
 }
 
 ColourModel learn_boundary_colours(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
-  return learn_colour_model(bgr, points, kInset, kKeyNear, s.colour_band);
+  return learn_colour_model(bgr, points, kInset, kKeyNear, s.colour_band, s.stretch_colours);
 }
 
 LocalColours learn_boundary_local_colours(const cv::Mat& bgr, const Points& points, const ColourModel& model) {
-  return learn_local_colours(bgr, points, model.inside, kLocalWindow, kLocalReach, kInset, kLocalPrior);
+  return learn_local_colours(bgr, points, model, kLocalWindow, kLocalReach, kInset, kLocalPrior);
 }
 
 namespace {
@@ -288,12 +288,13 @@ BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, cons
   // by a few px only, which changes a 6-25 px band's colours little.
   const Points prior = untangled(predicted, s);
   const ColourModel model =
-      blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band, gain), s.background_update);
+      blend_outside(key_model, learn_surroundings(bgr, prior, kFreshNear, s.colour_band, gain, key_model.stretch),
+                    s.background_update);
   PartTables colours;
   if (local && !local->empty() && local->points == static_cast<int>(prior.size())) {
     const std::vector<float> log_outside = log_probabilities(model.outside);  // once for every window
     colours.first = local->first;
-    for (const auto& log_inside : local->log_inside) colours.tables.emplace_back(log_outside, log_inside, kLogRatioClip);
+    for (const auto& log_inside : local->log_inside) colours.tables.emplace_back(log_outside, log_inside, kLogRatioClip, model.stretch);
   } else {
     colours.first = {0};
     colours.tables.emplace_back(model, kLogRatioClip);

@@ -18,6 +18,9 @@ constexpr int kBins = LogRatioTable::kBins;  // per channel: 4096 cells, enough 
 constexpr float kFloor = 1e-4f;           // probability floor: an unseen colour is not infinitely unlikely
 constexpr int kMinPixels = 32;
 constexpr double kMaxModelPixels = 10000.0;  // pixels of a box learned at full resolution
+// chroma_stretch: the chroma (grey levels) the 75th percentile is brought up to, and the largest factor (JPEG's
+// halved chroma resolution and noise grow with it).
+constexpr double kChromaTarget = 30.0, kMaxStretch = 8.0;
 
 cv::Mat normalised_histogram(const cv::Mat& bgr, const cv::Mat& mask) {
   if (cv::countNonZero(mask) < kMinPixels) return {};
@@ -73,11 +76,39 @@ cv::Mat band_outside(const LearningView& view, double near, double far) {
 
 }  // namespace
 
+double chroma_stretch(const cv::Mat& bgr) {
+  int counts[256] = {0};
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uchar* p = bgr.ptr<uchar>(y);
+    for (int x = 0; x < bgr.cols; ++x, p += 3) ++counts[std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]})];
+  }
+  const long total = static_cast<long>(bgr.total());
+  if (total == 0) return 1.0;
+  long seen = 0;
+  int chroma = 0;
+  while (chroma < 255 && (seen += counts[chroma]) < (3 * total + 3) / 4) ++chroma;
+  return chroma >= kChromaTarget ? 1.0 : std::min(kMaxStretch, kChromaTarget / std::max(chroma, 1));
+}
+
+cv::Mat stretched(const cv::Mat& bgr, double stretch) {
+  if (stretch == 1.0) return bgr;
+  cv::Mat out(bgr.size(), CV_8UC3);
+  const float k = static_cast<float>(stretch);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const uchar* in = bgr.ptr<uchar>(y);
+    uchar* o = out.ptr<uchar>(y);
+    for (int x = 0; x < bgr.cols; ++x) stretch_colour(in + 3 * x, o + 3 * x, k);
+  }
+  return out;
+}
+
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
-                               double band_far) {
+                               double band_far, bool stretch) {
   ColourModel model;
-  const LearningView view = learning_view(bgr, points, band_far);
+  LearningView view = learning_view(bgr, points, band_far);
   if (view.empty()) return model;
+  if (stretch) model.stretch = chroma_stretch(view.image);
+  view.image = stretched(view.image, model.stretch);
   cv::Mat core;
   if (inset > 0.0) cv::erode(view.inside, core, disc_element(inset / view.step)); else core = view.inside;
   model.inside = normalised_histogram(view.image, core);
@@ -86,12 +117,14 @@ ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double 
   return model;
 }
 
-LocalColours learn_local_colours(const cv::Mat& bgr, const Points& points, const cv::Mat& whole_inside,
+LocalColours learn_local_colours(const cv::Mat& bgr, const Points& points, const ColourModel& whole,
                                  double window_arc, double reach, double inset, double prior) {
   LocalColours local;
   const int n = static_cast<int>(points.size());
-  const LearningView view = learning_view(bgr, points, 0.0);  // the inside only: no band around it
+  LearningView view = learning_view(bgr, points, 0.0);  // the inside only: no band around it
+  const cv::Mat& whole_inside = whole.inside;
   if (view.empty() || whole_inside.empty() || n < 3) return local;
+  view.image = stretched(view.image, whole.stretch);
   cv::Mat core;
   if (inset > 0.0) cv::erode(view.inside, core, disc_element(inset / view.step)); else core = view.inside;
   const int windows = std::clamp(static_cast<int>(std::lround(arc_length(points, true) / window_arc)), 1, std::max(1, n / 5));
@@ -130,15 +163,17 @@ std::vector<float> log_probabilities(const cv::Mat& histogram) {
 }
 
 cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
-                           double gain) {
-  const LearningView view = learning_view(bgr, points, band_far, gain);
-  return view.empty() ? cv::Mat() : normalised_histogram(view.image, band_outside(view, band_near, band_far));
+                           double gain, double stretch) {
+  LearningView view = learning_view(bgr, points, band_far, gain);
+  if (view.empty()) return cv::Mat();
+  view.image = stretched(view.image, stretch);
+  return normalised_histogram(view.image, band_outside(view, band_near, band_far));
 }
 
 ColourModel blend_outside(const ColourModel& model, const cv::Mat& fresh_outside, double weight) {
   if (fresh_outside.empty() || model.empty()) return model;
   const double w = std::clamp(weight, 0.0, 1.0);
-  ColourModel out{model.inside, cv::Mat()};
+  ColourModel out{model.inside, cv::Mat(), model.stretch};
   cv::addWeighted(model.outside, 1.0 - w, fresh_outside, w, 0.0, out.outside);
   return out;
 }
@@ -160,14 +195,16 @@ std::vector<float> ratio_table(const ColourModel& model) {
 
 }  // namespace
 
-LogRatioTable::LogRatioTable(const ColourModel& model, float clip) {
+LogRatioTable::LogRatioTable(const ColourModel& model, float clip) : stretch_(static_cast<float>(model.stretch)) {
   set_gain(1.0);
   if (model.empty()) return;
   table_ = ratio_table(model);
   for (auto& v : table_) v = std::clamp(v, -clip, clip);
 }
 
-LogRatioTable::LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip) {
+LogRatioTable::LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip,
+                             double stretch)
+    : stretch_(static_cast<float>(stretch)) {
   set_gain(1.0);
   if (log_outside.size() != log_inside.size() || log_outside.size() != static_cast<size_t>(kBins * kBins * kBins)) return;
   table_.resize(log_outside.size());
@@ -176,6 +213,7 @@ LogRatioTable::LogRatioTable(const std::vector<float>& log_outside, const std::v
 
 void LogRatioTable::set_gain(double gain) {
   const std::vector<uchar> undone = gain_table(gain);
+  std::copy(undone.begin(), undone.end(), undone_.begin());
   const int stride[3] = {kBins * kBins, kBins, 1};  // B, G, R
   for (int c = 0; c < 3; ++c)
     for (size_t v = 0; v < 256; ++v) offset_[c][v] = static_cast<uint16_t>((undone[v] >> kShift) * stride[c]);

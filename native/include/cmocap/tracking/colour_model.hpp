@@ -15,21 +15,43 @@ namespace cmocap {
 struct ColourModel {
   cv::Mat inside;   // 3-D histogram (bins^3, CV_32F) summing to 1; empty when it could not be learned
   cv::Mat outside;  // the same for the band around the contour
+  // How many times further from its grey every colour is put before it is binned (>= 1; chroma_stretch).
+  double stretch = 1.0;
   bool empty() const { return inside.empty() || outside.empty(); }
 };
 
+// Faded colours (haze, dusk, old film, a grey animal) lie within a few grey levels of the grey axis, in the
+// same few cells of a 16-level histogram, so object and surroundings look alike. The factor that brings the
+// 75th percentile of the pixels' chroma (largest minus smallest channel) in `bgr` up to 40 grey levels, within
+// [1, 4]; 1 for footage as coloured as the DAVIS clip (docs/benchmarks.md, "Faded colours").
+double chroma_stretch(const cv::Mat& bgr);
+
+// The 8-bit BGR colour at in[0..2] `stretch` times as far from its grey (the channels' mean), rounded and
+// clamped to 0..255, into out[0..2]: how every colour is seen before it is binned.
+inline void stretch_colour(const uchar* in, uchar* out, float stretch) {
+  const float grey = static_cast<float>(in[0] + in[1] + in[2]) * (1.0f / 3.0f);
+  for (int c = 0; c < 3; ++c) {
+    const float v = grey + stretch * (static_cast<float>(in[c]) - grey);
+    out[c] = static_cast<uchar>(v <= 0.0f ? 0 : v >= 255.0f ? 255 : static_cast<int>(v + 0.5f));
+  }
+}
+
+// `bgr` (8-bit BGR) with every colour stretched so (a copy; `bgr` itself when stretch is 1).
+cv::Mat stretched(const cv::Mat& bgr, double stretch);
+
 // Learns both histograms in the 8-bit BGR frame `bgr` from the closed contour `points`: the inside eroded by
-// `inset` px (boundary pixels mix both colours), the outside from the band `band_near`..`band_far` px away.
+// `inset` px (boundary pixels mix both colours), the outside from the band `band_near`..`band_far` px away,
+// with the colours stretched by the chroma_stretch of the contour's box (inside and band) when `stretch`.
 // Large regions are learned from every second (third, ...) pixel so that the cost stays bounded; returns an
 // empty model when either region has too few pixels.
 ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double inset, double band_near,
-                               double band_far);
+                               double band_far, bool stretch = true);
 
 // The outside histogram alone (as learn_colour_model's), for relearning the surroundings each frame; empty
 // when the band has too few pixels. `gain`: how much brighter `bgr` is than the frame the model it joins
-// was learned in (its colours are counted as they would be there).
+// was learned in (its colours are counted as they would be there); `stretch`: that model's.
 cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
-                           double gain = 1.0);
+                           double gain = 1.0, double stretch = 1.0);
 
 // The model with its outside histogram blended towards `fresh_outside`: (1 - weight) * model + weight * fresh,
 // so that background appearing later (the object moved on) is known. weight in [0, 1].
@@ -49,9 +71,9 @@ struct LocalColours {
 
 // Learns LocalColours of the closed contour `points` in `bgr`: windows of about `window_arc` px of outline
 // (at least 5 points each), each taking the inside (eroded by `inset` px) within `reach` px of its stretch,
-// mixed with `whole_inside` (a normalised histogram of the whole inside) counted as `prior` px. Empty when
-// the contour's box is too small.
-LocalColours learn_local_colours(const cv::Mat& bgr, const Points& points, const cv::Mat& whole_inside,
+// mixed with `whole`'s inside histogram (the whole inside) counted as `prior` px, with `whole`'s colour
+// stretch. Empty when the contour's box is too small or `whole` is empty.
+LocalColours learn_local_colours(const cv::Mat& bgr, const Points& points, const ColourModel& whole,
                                  double window_arc, double reach, double inset, double prior);
 
 // log(p + floor) per cell of a normalised histogram (the halves of the log ratios LogRatioTable holds).
@@ -64,15 +86,23 @@ class LogRatioTable {
  public:
   LogRatioTable() { set_gain(1.0); }  // empty
   LogRatioTable(const ColourModel& model, float clip);
-  // From the halves: log_probabilities of the surroundings and of the object (a LocalColours window's).
-  LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip);
+  // From the halves: log_probabilities of the surroundings and of the object (a LocalColours window's),
+  // learned with colours stretched by `stretch`.
+  LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip,
+                double stretch = 1.0);
   bool empty() const { return table_.empty(); }
   // Colours looked up from now on come from a frame `gain` (> 0) times as bright as the model's.
   void set_gain(double gain);
   // Inline: it runs once per sampled pixel.
   float at(const cv::Vec3b& bgr) const { return table_[cell(&bgr[0])]; }
-  // The cell of the BGR colour at bgr[0..2] (after the gain is undone).
-  size_t cell(const uchar* bgr) const { return size_t{offset_[0][bgr[0]]} + offset_[1][bgr[1]] + offset_[2][bgr[2]]; }
+  // The cell of the BGR colour at bgr[0..2] (after the gain is undone and the colour stretched).
+  size_t cell(const uchar* bgr) const {
+    if (stretch_ == 1.0f) return size_t{offset_[0][bgr[0]]} + offset_[1][bgr[1]] + offset_[2][bgr[2]];
+    const uchar undone[3] = {undone_[bgr[0]], undone_[bgr[1]], undone_[bgr[2]]};
+    uchar s[3];
+    stretch_colour(undone, s, stretch_);
+    return (size_t{s[0]} >> kShift) * kBins * kBins + (size_t{s[1]} >> kShift) * kBins + (s[2] >> kShift);
+  }
   // Per cell, 255 where the log ratio is below `threshold` and 0 elsewhere (a byte lookup for pixel loops).
   std::vector<uchar> below(float threshold) const;
   static constexpr int kBins = 16, kShift = 4;  // bins per channel; 256 / kBins = 2^kShift
@@ -82,6 +112,8 @@ class LogRatioTable {
   std::vector<float> table_;
   // Per channel and 8-bit value: that channel's part of the cell index (the bin times its stride).
   std::array<std::array<uint16_t, 256>, 3> offset_;
+  std::array<uchar, 256> undone_;  // each 8-bit value with the gain undone (stretched colours)
+  float stretch_ = 1.0f;
 };
 
 // The table's log ratio interpolated bilinearly at the positions (map_x, map_y) (CV_32F, any shape, pixel

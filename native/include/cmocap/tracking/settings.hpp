@@ -112,6 +112,12 @@ struct TrackSettings {
   // the whole object (a white sock, a dark lower leg) is then not cut off as surroundings. Measured better
   // on DAVIS and on the rendered subjects (docs/benchmarks.md, "Local colours"). Default true.
   bool local_colours = true;
+  // Faded colours (haze, dusk, old film, a grey animal on grey ground): at the start or key frame, when 3 in 4
+  // of the pixels of the contour's box have a chroma (largest minus smallest channel) under 30 grey levels,
+  // every colour is put up to 4 times further from its grey before it is binned (colour_model.hpp,
+  // chroma_stretch), so that object and surroundings do not share the cells along the grey axis. Footage as
+  // coloured as the DAVIS clip is left as it is (docs/benchmarks.md, "Faded colours"). Default true.
+  bool stretch_colours = true;
   // With the boundary search (graph_cut off): at a start or key frame, the contour's region grows into
   // neighbouring pixels whose colour is much more the object's than the surroundings' (log ratio below
   // -grow_threshold, nats), up to grow_reach (fraction
