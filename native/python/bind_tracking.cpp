@@ -200,7 +200,7 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "object's, so that parts of rare colour (a white sock, a dark lower leg) are kept. Default True.")
       .def_readwrite("stretch_colours", &TrackSettings::stretch_colours,
                      "Faded colours: when most pixels near the contour at the start or key frame are within 30 grey "
-                     "levels of grey, put every colour up to 4 times further from its grey before it is binned, so "
+                     "levels of grey, put every colour up to 8 times further from its grey before it is binned, so "
                      "that object and surroundings do not share the cells along the grey axis. Default True.")
       .def_readwrite("grow_reach", &TrackSettings::grow_reach,
                      "At start and key frames the region grows into neighbouring clearly object-coloured pixels up "

@@ -22,8 +22,8 @@ struct ColourModel {
 
 // Faded colours (haze, dusk, old film, a grey animal) lie within a few grey levels of the grey axis, in the
 // same few cells of a 16-level histogram, so object and surroundings look alike. The factor that brings the
-// 75th percentile of the pixels' chroma (largest minus smallest channel) in `bgr` up to 40 grey levels, within
-// [1, 4]; 1 for footage as coloured as the DAVIS clip (docs/benchmarks.md, "Faded colours").
+// 75th percentile of the pixels' chroma (largest minus smallest channel) in `bgr` up to 30 grey levels, within
+// [1, 8]; 1 for footage as coloured as the DAVIS clip (docs/benchmarks.md, "Faded colours").
 double chroma_stretch(const cv::Mat& bgr);
 
 // The 8-bit BGR colour at in[0..2] `stretch` times as far from its grey (the channels' mean), rounded and

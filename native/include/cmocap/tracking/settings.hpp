@@ -114,7 +114,7 @@ struct TrackSettings {
   bool local_colours = true;
   // Faded colours (haze, dusk, old film, a grey animal on grey ground): at the start or key frame, when 3 in 4
   // of the pixels of the contour's box have a chroma (largest minus smallest channel) under 30 grey levels,
-  // every colour is put up to 4 times further from its grey before it is binned (colour_model.hpp,
+  // every colour is put up to 8 times further from its grey before it is binned (colour_model.hpp,
   // chroma_stretch), so that object and surroundings do not share the cells along the grey axis. Footage as
   // coloured as the DAVIS clip is left as it is (docs/benchmarks.md, "Faded colours"). Default true.
   bool stretch_colours = true;
