@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3|pingpong] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast]
         [--occluder-width SHARE] [--saturation SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
@@ -32,7 +32,8 @@ repeating the frame's border pixels (the subject 0.6x smaller in pixels); `grey`
 centre by an angle growing from 0 at the first frame to 20 degrees at the last (a camera rolling), `zoomin`
 magnifies it about its centre by a factor growing from 1 to 1.5 (a camera zooming in, an animal coming closer;
 the subject partly leaves the frame); `desaturate` keeps --saturation of each pixel's HSV saturation (default 0.3:
-faded colours, between the clip as it is and `grey`).
+faded colours, between the clip as it is and `grey`); `cast` drifts the white balance warmer over the clip
+(blue scaled from 1 at the first frame to 0.8 at the last, red from 1 to 1.2: auto white balance).
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -180,6 +181,9 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
                                            1.0 if kind == "roll" else 1.0 + 0.5 * s)
             image = cv2.warpAffine(image, warp, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
             mask = cv2.warpAffine(mask, warp, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
+        elif kind == "cast":  # white balance drifting warmer over the clip: blue x1 -> 0.8, red x1 -> 1.2
+            s = k / max(len(frames) - 1, 1)
+            image = np.clip(image * np.array([1.0 - 0.2 * s, 1.0, 1.0 + 0.2 * s]), 0, 255).astype(np.uint8)
         elif kind == "desaturate":  # faded colours (dusk, haze, old film): saturation scaled by `saturation`
             hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV).astype(np.float32)
             hsv[:, :, 1] *= saturation
@@ -258,7 +262,7 @@ def main():
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"])
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
     ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
-                             "roll", "zoomin", "desaturate"],
+                             "roll", "zoomin", "desaturate", "cast"],
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")
