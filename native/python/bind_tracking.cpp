@@ -221,9 +221,9 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Frames the remembered contour is kept without a region as large to renew it (moved on by the "
                      "global motion only, it drifts); then the current contour replaces it. 0: no limit. Default 30.")
       .def_readwrite("follow_brightness", &TrackSettings::follow_brightness,
-                     "Closed contours with segment: follow each frame's brightness gain against the start or key "
-                     "frame (median ratio of consecutive frames' grey values, shrunk to 160 px) and undo it before "
-                     "colours are compared with the key's. Default True.")
+                     "Closed contours with segment: follow each frame's brightness and colour balance, one gain per "
+                     "channel against the start or key frame (median ratio of consecutive frames' values, shrunk to "
+                     "160 px), and undo them before colours are compared with the key's. Default True.")
       .def_readwrite("segment", &TrackSettings::segment,
                      "Closed contours: refine onto the object by GrabCut in a band. Default True.")
       .def_readwrite("segment_band", &TrackSettings::segment_band, "Half-width of the GrabCut band, px. Default 12.")

@@ -164,7 +164,7 @@ Points untangled(const Points& points, const TrackSettings& s) {
 
 // One search of +-range_px along the normals of `predicted` with the log-ratio tables `colours`.
 BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const PartTables& colours,
-                           const TrackSettings& s, double range_px, double gain) {
+                           const TrackSettings& s, double range_px, const Gains& gain) {
   BoundarySearch out;
   out.points = predicted;
   // Loops (a point carried across its neighbours) would turn the normals inside out: rebuild those first.
@@ -243,7 +243,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Pa
       const double region = region_term(cum, k, k);
       double edge = 0.0;
       if (k > 0 && k + 1 < k_count && !off_frame.at<uchar>(i, k - 1) && !off_frame.at<uchar>(i, k + 1))
-        edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * gain * s.search_edge_contrast));
+        edge = std::min(1.0, cv::norm(ci[k + 1] - ci[k - 1]) / (2.0 * gain.mean() * s.search_edge_contrast));
       const double t = k - range;
       rest.at<double>(i, k) = -s.search_edge_weight * edge + s.search_prior_weight * t * t;
       unary.at<double>(i, k) = region + rest.at<double>(i, k);
@@ -282,7 +282,7 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Pa
 }  // namespace
 
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& key_model,
-                               const TrackSettings& s, double gain, const LocalColours* local) {
+                               const TrackSettings& s, const Gains& gain, const LocalColours* local) {
   if (key_model.empty()) return {predicted, 0.0, false};
   // This frame's surroundings, learned once around the (untangled) prediction: the passes move the contour
   // by a few px only, which changes a 6-25 px band's colours little.

@@ -18,29 +18,43 @@ constexpr size_t kMinPixels = 64;
 
 }  // namespace
 
-cv::Mat coarse_grey(const cv::Mat& grey) {
-  if (grey.type() != CV_8UC1) throw InvalidArgument("coarse_grey: the frame must be an 8-bit single-channel image");
-  const double shrink = static_cast<double>(kCoarseSide) / std::max(grey.cols, grey.rows);
-  if (grey.empty()) return grey.clone();
+namespace {
+
+// coarse_grey / coarse_colour of an 8-bit image of 1 or 3 channels (each channel alike).
+cv::Mat coarse(const cv::Mat& image) {
+  const double shrink = static_cast<double>(kCoarseSide) / std::max(image.cols, image.rows);
+  if (image.empty()) return image.clone();
   if (shrink >= 1.0) {  // small enough already: only the near-saturated pixels marked
-    cv::Mat out = grey.clone();
-    out.setTo(255, grey >= kClipped);
+    cv::Mat out = image.clone();
+    out |= image >= kClipped;
     return out;
   }
   cv::Mat out;
-  const cv::Size size(std::max(1, static_cast<int>(std::lround(grey.cols * shrink))),
-                      std::max(1, static_cast<int>(std::lround(grey.rows * shrink))));
+  const cv::Size size(std::max(1, static_cast<int>(std::lround(image.cols * shrink))),
+                      std::max(1, static_cast<int>(std::lround(image.rows * shrink))));
   // Every second row when there are plenty (a view, no copy; read only): half the cost per frame, and a
   // coarse pixel still averages many.
-  const cv::Mat rows = grey.rows >= 4 * size.height
-                           ? cv::Mat(grey.rows / 2, grey.cols, CV_8U, const_cast<uchar*>(grey.ptr()), 2 * grey.step[0])
-                           : grey;
+  const cv::Mat rows = image.rows >= 4 * size.height
+                           ? cv::Mat(image.rows / 2, image.cols, image.type(), const_cast<uchar*>(image.ptr()), 2 * image.step[0])
+                           : image;
   cv::resize(rows, out, size, 0.0, 0.0, cv::INTER_AREA);
   // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated.
   cv::Mat clipped;
   cv::resize(rows >= kClipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
-  out.setTo(255, clipped > 0);
+  out |= clipped > 0;
   return out;
+}
+
+}  // namespace
+
+cv::Mat coarse_grey(const cv::Mat& grey) {
+  if (grey.type() != CV_8UC1) throw InvalidArgument("coarse_grey: the frame must be an 8-bit single-channel image");
+  return coarse(grey);
+}
+
+cv::Mat coarse_colour(const cv::Mat& bgr) {
+  if (bgr.type() != CV_8UC3) throw InvalidArgument("coarse_colour: the frame must be an 8-bit 3-channel image");
+  return coarse(bgr);
 }
 
 namespace {
@@ -89,11 +103,29 @@ std::vector<uchar> gain_table(double gain) {
   return table;
 }
 
-cv::Mat undo_gain(const cv::Mat& bgr, double gain) {
-  if (gain == 1.0) return bgr;
-  const std::vector<uchar> table = gain_table(gain);
+Gains estimate_gains(const cv::Mat& from, const cv::Mat& to) {
+  if (from.type() != CV_8UC3 || to.type() != CV_8UC3)
+    throw InvalidArgument("estimate_gains: the frames must be 8-bit 3-channel images");
+  if (from.size() != to.size()) throw InvalidArgument("estimate_gains: the frames differ in size");
+  double g[3];
+  for (int c = 0; c < 3; ++c) {
+    cv::Mat a, b;
+    cv::extractChannel(from, a, c);
+    cv::extractChannel(to, b, c);
+    g[c] = estimate_gain(a, b);
+  }
+  return {g[0], g[1], g[2]};
+}
+
+cv::Mat undo_gain(const cv::Mat& bgr, const Gains& gain) {
+  if (gain == Gains()) return bgr;
+  cv::Mat table(1, 256, CV_8UC3);
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<uchar> t = gain_table(gain[c]);
+    for (int v = 0; v < 256; ++v) table.at<cv::Vec3b>(0, v)[c] = t[static_cast<size_t>(v)];
+  }
   cv::Mat out;
-  cv::LUT(bgr, cv::Mat(1, 256, CV_8U, const_cast<uchar*>(table.data())), out);
+  cv::LUT(bgr, table, out);
   return out;
 }
 

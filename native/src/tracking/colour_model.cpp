@@ -43,7 +43,7 @@ struct LearningView {
   bool empty() const { return image.empty(); }
 };
 
-LearningView learning_view(const cv::Mat& bgr, const Points& points, double band_far, double gain = 1.0) {
+LearningView learning_view(const cv::Mat& bgr, const Points& points, double band_far, const Gains& gain = Gains()) {
   LearningView view;
   const cv::Rect box = contour_box(points, band_far + 2.0, bgr.size());
   if (box.width < 4 || box.height < 4) return view;
@@ -163,7 +163,7 @@ std::vector<float> log_probabilities(const cv::Mat& histogram) {
 }
 
 cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
-                           double gain, double stretch) {
+                           const Gains& gain, double stretch) {
   LearningView view = learning_view(bgr, points, band_far, gain);
   if (view.empty()) return cv::Mat();
   view.image = stretched(view.image, stretch);
@@ -211,12 +211,13 @@ LogRatioTable::LogRatioTable(const std::vector<float>& log_outside, const std::v
   for (size_t k = 0; k < table_.size(); ++k) table_[k] = std::clamp(log_outside[k] - log_inside[k], -clip, clip);
 }
 
-void LogRatioTable::set_gain(double gain) {
-  const std::vector<uchar> undone = gain_table(gain);
-  std::copy(undone.begin(), undone.end(), undone_.begin());
+void LogRatioTable::set_gain(const Gains& gain) {
   const int stride[3] = {kBins * kBins, kBins, 1};  // B, G, R
-  for (int c = 0; c < 3; ++c)
+  for (int c = 0; c < 3; ++c) {
+    const std::vector<uchar> undone = gain_table(gain[c]);
+    std::copy(undone.begin(), undone.end(), undone_[c].begin());
     for (size_t v = 0; v < 256; ++v) offset_[c][v] = static_cast<uint16_t>((undone[v] >> kShift) * stride[c]);
+  }
 }
 
 std::vector<uchar> LogRatioTable::below(float threshold) const {

@@ -14,9 +14,11 @@ namespace cmocap {
 
 namespace {
 
-// Gains within this share of 1 are left as they are: the frame-to-frame estimates drift by up to 1 % over
-// the DAVIS clip in steady light (their median ratios are quantised to about 0.5 %).
-constexpr double kGainTolerance = 0.015;
+// Gains within this share of 1 are left as they are: chained frame to frame, each channel's estimate drifts by
+// up to 2 % over the DAVIS clip in steady light (its median ratios are quantised to about 0.5 %; a post passing
+// or a zoom shifts them), and undoing such a drift only perturbs the tracking (docs/benchmarks.md, "Colour
+// balance").
+constexpr double kGainTolerance = 0.025;
 
 }  // namespace
 
@@ -25,7 +27,7 @@ bool follows_brightness(bool closed, const TrackSettings& s) { return closed && 
 void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.current = points;
   run.before.clear();
-  run.gain = 1.0;
+  run.gain = Gains();
   run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
   run.sides = run.closed ? SideColours{} : side_colours(frame.bgr(), points, false);
   if (run.closed && run.settings.segment && !run.settings.graph_cut) {
@@ -76,12 +78,18 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   const LogRatioTable* object_ratio = &run.model.object_ratio;
   if (closed && s.segment) {
     // The brightness since the key, followed from frame to frame (kept within a factor of 4).
-    if (follows_brightness(closed, s)) run.gain = std::clamp(run.gain * to.gain_from(from), 0.25, 4.0);
-    const double gain = std::abs(run.gain - 1.0) > kGainTolerance ? run.gain : 1.0;
+    if (follows_brightness(closed, s)) {
+      const Gains step = to.gain_from(from);
+      run.gain = {std::clamp(run.gain.b * step.b, 0.25, 4.0), std::clamp(run.gain.g * step.g, 0.25, 4.0),
+                  std::clamp(run.gain.r * step.r, 0.25, 4.0)};
+    }
+    const bool changed = std::abs(run.gain.b - 1.0) > kGainTolerance || std::abs(run.gain.g - 1.0) > kGainTolerance ||
+                         std::abs(run.gain.r - 1.0) > kGainTolerance;
+    const Gains gain = changed ? run.gain : Gains();
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
-    if (gain != 1.0) adjusted = run.model.object_ratio, adjusted.set_gain(gain), object_ratio = &adjusted;
+    if (gain != Gains()) adjusted = run.model.object_ratio, adjusted.set_gain(gain), object_ratio = &adjusted;
     if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, *object_ratio, s).points;
     if (r.ok && s.reacquire_ratio > 0.0 && run.whole.size() == guess.size()) {
       // Occluders: a region much smaller than the remembered one lost parts behind something in front. The

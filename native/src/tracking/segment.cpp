@@ -74,7 +74,7 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
 }
 
 Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, const AppearanceModel& model,
-                                  const TrackSettings& s, double gain) {
+                                  const TrackSettings& s, const Gains& gain) {
   Refinement out;
   out.points = predicted;
   if (!s.graph_cut) {

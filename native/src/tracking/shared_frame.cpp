@@ -77,13 +77,13 @@ CornerFlows& SharedFrame::flows_from(int from, const LkParameters& lk) {
   return *flows;
 }
 
-cv::Mat SharedFrame::coarse_grey() {
+cv::Mat SharedFrame::coarse_colour() {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (coarse_.empty()) coarse_ = cmocap::coarse_grey(grey_);
+  if (coarse_.empty()) coarse_ = cmocap::coarse_colour(bgr_);
   return coarse_;
 }
 
-double SharedFrame::gain_from(SharedFrame& from) {
+Gains SharedFrame::gain_from(SharedFrame& from) {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     const auto found = gains_.find(from.index());
@@ -91,7 +91,7 @@ double SharedFrame::gain_from(SharedFrame& from) {
   }
   // Both coarse frames taken under their own locks, the estimate under none (two contours may ask at once:
   // they compute the same value).
-  const double gain = estimate_gain(from.coarse_grey(), coarse_grey());
+  const Gains gain = estimate_gains(from.coarse_colour(), coarse_colour());
   const std::lock_guard<std::mutex> lock(mutex_);
   gains_[from.index()] = gain;
   return gain;

@@ -118,7 +118,7 @@ void Sweep::load_ahead(int to, int keep) {
         const TrackSettings& s = legs_[i].settings;
         if (legs_[i].anchors.count(next) || carried(i, next)) continue;
         if (s.predict_motion) frame.pyramid(s.lk_window, s.lk_levels);
-        if (follows_brightness(legs_[i].closed, s)) frame.coarse_grey();
+        if (follows_brightness(legs_[i].closed, s)) frame.coarse_colour();
       }
     } catch (const std::exception&) {
       // Loaded ahead only to save time: a frame that fails to load fails when the next step asks for it.

@@ -34,9 +34,9 @@ LocalColours learn_boundary_local_colours(const cv::Mat& bgr, const Points& poin
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; `model` the object's colours learned
 // where the contour was known (start or key frame). The model's outside colours are blended with this
 // frame's (settings.background_update) before the search. `gain`: how much brighter `bgr` is than the
-// model's frame (brightness.hpp); its colours are compared as they would be there. With `local` (learned
+// model's frame, per channel (brightness.hpp); its colours are compared as they would be there. With `local` (learned
 // for a contour of as many points), each point's object colours are its window's.
 BoundarySearch search_boundary(const cv::Mat& bgr, const Points& predicted, const ColourModel& model,
-                               const TrackSettings& settings, double gain = 1.0, const LocalColours* local = nullptr);
+                               const TrackSettings& settings, const Gains& gain = Gains(), const LocalColours* local = nullptr);
 
 }  // namespace cmocap

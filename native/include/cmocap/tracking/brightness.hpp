@@ -1,11 +1,25 @@
 #pragma once
-// Brightness changes of the footage (clouds, auto exposure, flicker) as one gain per frame: estimated
-// between consecutive frames, and undone before colours are looked up in a model learned in another frame.
+// Brightness and colour balance changes of the footage (clouds, auto exposure, flicker, auto white balance) as
+// one gain per colour channel and frame: estimated between consecutive frames, and undone before colours are
+// looked up in a model learned in another frame.
 
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
 namespace cmocap {
+
+// How much brighter a frame is than a reference frame in each channel (B, G, R): one gain for all three is a
+// change of brightness, different ones a change of colour balance. Gains must be positive.
+struct Gains {
+  double b = 1.0, g = 1.0, r = 1.0;
+  Gains() = default;
+  Gains(double all) : b(all), g(all), r(all) {}  // NOLINT: implicit, a brightness change is a Gains
+  Gains(double blue, double green, double red) : b(blue), g(green), r(red) {}
+  double operator[](int channel) const { return channel == 0 ? b : channel == 1 ? g : r; }
+  double mean() const { return (b + g + r) / 3.0; }
+  bool operator==(const Gains& o) const { return b == o.b && g == o.g && r == o.r; }
+  bool operator!=(const Gains& o) const { return !(*this == o); }
+};
 
 // A grey frame (8-bit single-channel, else InvalidArgument) shrunk by area averaging (of every second row
 // when it has at least 4 per coarse row) to at most kCoarseSide px on its longer side, for estimate_gain:
@@ -21,12 +35,19 @@ cv::Mat coarse_grey(const cv::Mat& grey);
 // Throws InvalidArgument for images that are not 8-bit single-channel or differ in size.
 double estimate_gain(const cv::Mat& from, const cv::Mat& to);
 
+// coarse_grey of each channel of an 8-bit BGR frame (InvalidArgument otherwise), as one 3-channel image.
+cv::Mat coarse_colour(const cv::Mat& bgr);
+
+// estimate_gain of each channel of two coarse_colour images (8-bit, 3 channels, same size; InvalidArgument
+// otherwise).
+Gains estimate_gains(const cv::Mat& from, const cv::Mat& to);
+
 // The 8-bit values of a frame `gain` times as bright as a reference frame mapped back to the reference's:
 // round(v / gain), clipped to [0, 255] (values clipped at 255 by the camera stay at most 255 / gain: their
 // true brightness is lost). 256 entries; gain must be positive (InvalidArgument otherwise).
 std::vector<uchar> gain_table(double gain);
 
-// `bgr` (8-bit) with gain_table(gain) applied to every channel; `bgr` itself (no copy) when gain is 1.
-cv::Mat undo_gain(const cv::Mat& bgr, double gain);
+// `bgr` (8-bit, 3 channels) with each channel's gain_table applied; `bgr` itself (no copy) when all gains are 1.
+cv::Mat undo_gain(const cv::Mat& bgr, const Gains& gain);
 
 }  // namespace cmocap

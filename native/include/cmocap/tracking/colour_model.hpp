@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cmocap/contours/contour.hpp"
+#include "cmocap/tracking/brightness.hpp"
 
 namespace cmocap {
 
@@ -49,9 +50,9 @@ ColourModel learn_colour_model(const cv::Mat& bgr, const Points& points, double 
 
 // The outside histogram alone (as learn_colour_model's), for relearning the surroundings each frame; empty
 // when the band has too few pixels. `gain`: how much brighter `bgr` is than the frame the model it joins
-// was learned in (its colours are counted as they would be there); `stretch`: that model's.
+// was learned in, per channel (its colours are counted as they would be there); `stretch`: that model's.
 cv::Mat learn_surroundings(const cv::Mat& bgr, const Points& points, double band_near, double band_far,
-                           double gain = 1.0, double stretch = 1.0);
+                           const Gains& gain = Gains(), double stretch = 1.0);
 
 // The model with its outside histogram blended towards `fresh_outside`: (1 - weight) * model + weight * fresh,
 // so that background appearing later (the object moved on) is known. weight in [0, 1].
@@ -91,14 +92,14 @@ class LogRatioTable {
   LogRatioTable(const std::vector<float>& log_outside, const std::vector<float>& log_inside, float clip,
                 double stretch = 1.0);
   bool empty() const { return table_.empty(); }
-  // Colours looked up from now on come from a frame `gain` (> 0) times as bright as the model's.
-  void set_gain(double gain);
+  // Colours looked up from now on come from a frame `gain` (> 0) times as bright as the model's, per channel.
+  void set_gain(const Gains& gain);
   // Inline: it runs once per sampled pixel.
   float at(const cv::Vec3b& bgr) const { return table_[cell(&bgr[0])]; }
   // The cell of the BGR colour at bgr[0..2] (after the gain is undone and the colour stretched).
   size_t cell(const uchar* bgr) const {
     if (stretch_ == 1.0f) return size_t{offset_[0][bgr[0]]} + offset_[1][bgr[1]] + offset_[2][bgr[2]];
-    const uchar undone[3] = {undone_[bgr[0]], undone_[bgr[1]], undone_[bgr[2]]};
+    const uchar undone[3] = {undone_[0][bgr[0]], undone_[1][bgr[1]], undone_[2][bgr[2]]};
     uchar s[3];
     stretch_colour(undone, s, stretch_);
     return (size_t{s[0]} >> kShift) * kBins * kBins + (size_t{s[1]} >> kShift) * kBins + (s[2] >> kShift);
@@ -112,7 +113,7 @@ class LogRatioTable {
   std::vector<float> table_;
   // Per channel and 8-bit value: that channel's part of the cell index (the bin times its stride).
   std::array<std::array<uint16_t, 256>, 3> offset_;
-  std::array<uchar, 256> undone_;  // each 8-bit value with the gain undone (stretched colours)
+  std::array<std::array<uchar, 256>, 3> undone_;  // per channel, each 8-bit value with its gain undone (stretched colours)
   float stretch_ = 1.0f;
 };
 

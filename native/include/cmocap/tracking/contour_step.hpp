@@ -25,12 +25,12 @@ struct ContourRun {
   SnakeSystem snake;      // made once for the contour's size
   Points whole;           // closed contours: the contour when its region was last this large, moved on by the global motion since
   int whole_age = 0;      // steps since `whole` was last renewed
-  double gain = 1.0;      // how much brighter the current frame is than the one the colours were learned in
+  Gains gain;             // how much brighter the current frame is than the one the colours were learned in
   std::vector<double> shares;  // each point's share of the contour's length where the run was (re)started
 };
 
 // Whether a step of this contour follows the frames' brightness (closed, refined by segmentation, with
-// settings.follow_brightness): then it needs each frame's coarse_grey.
+// settings.follow_brightness): then it needs each frame's coarse_colour.
 bool follows_brightness(bool closed, const TrackSettings& settings);
 
 // (Re)starts the run at `points` on `frame` (a start or key frame): learns the appearance, forgets the motion.

@@ -36,8 +36,9 @@ AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const
 
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; with an empty model the inside
 // colours are learned from the prediction itself (GrabCut) or the prediction is kept (boundary search).
-// `gain`: how much brighter `bgr` is than the model's frame (brightness.hpp), undone before colours compare.
+// `gain`: how much brighter `bgr` is than the model's frame per channel (brightness.hpp), undone before colours
+// compare.
 Refinement refine_by_segmentation(const cv::Mat& bgr, const Points& predicted, const AppearanceModel& model,
-                                  const TrackSettings& settings, double gain = 1.0);
+                                  const TrackSettings& settings, const Gains& gain = Gains());
 
 }  // namespace cmocap

@@ -143,11 +143,12 @@ struct TrackSettings {
   // in look-alike things far from it; then it is replaced by the current contour. A post crossing the DAVIS
   // horse keeps it unrenewed for over 20 frames (docs/benchmarks.md, "A stale occluder memory").
   int reacquire_frames = 30;
-  // Brightness changes (clouds, auto exposure, flicker): each frame's gain against the frame the colours
-  // were learned in (the start or key frame) is followed from frame to frame (the median ratio of the two
-  // frames' grey values, shrunk to 160 px; brightness.hpp) and undone before colours are compared with the
-  // key's; gains within 1.5 % of 1 (the estimate's drift in steady light) are left as they are. Closed
-  // contours with segment only. Default true.
+  // Brightness and colour balance changes (clouds, auto exposure, flicker, auto white balance): each frame's
+  // gain per colour channel against the frame the colours were learned in (the start or key frame) is
+  // followed from frame to frame (per channel, the median ratio of the two frames' values, shrunk to 160 px;
+  // brightness.hpp) and undone before colours are compared with the key's; while all three are within 2.5 %
+  // of 1 (the estimate's drift in steady light) they are left as they are. Closed contours with segment only.
+  // Default true.
   bool follow_brightness = true;
   double segment_band = 12.0;    // px (GrabCut)
   int grabcut_iterations = 2;    // count

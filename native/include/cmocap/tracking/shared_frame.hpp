@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cmocap/images/frames.hpp"
+#include "cmocap/tracking/brightness.hpp"
 #include "cmocap/tracking/tiled_map.hpp"
 #include "cmocap/tracking/working_scale.hpp"
 
@@ -68,10 +69,10 @@ class SharedFrame {
   const TiledMap& corner_map(int block_size);
   // The corners already tracked from frame `from` into this one with these LK settings.
   CornerFlows& flows_from(int from, const LkParameters& lk);
-  // The grey frame shrunk for brightness estimates (brightness.hpp, coarse_grey), made on first use.
-  cv::Mat coarse_grey();
-  // How much brighter this frame is than `from` (estimate_gain), computed once per pair of frames.
-  double gain_from(SharedFrame& from);
+  // The colour frame shrunk for brightness estimates (brightness.hpp, coarse_colour), made on first use.
+  cv::Mat coarse_colour();
+  // How much brighter this frame is than `from` per channel (estimate_gains), computed once per pair of frames.
+  Gains gain_from(SharedFrame& from);
 
  private:
   struct Pyramid {
@@ -87,7 +88,7 @@ class SharedFrame {
   std::map<int, std::unique_ptr<TiledMap>> corners_;
   std::map<std::pair<int, LkParameters>, std::unique_ptr<CornerFlows>> flows_;
   cv::Mat coarse_;
-  std::map<int, double> gains_;  // by the other frame's index
+  std::map<int, Gains> gains_;  // by the other frame's index
 };
 
 // The two frames of a step and the next one (loaded ahead while the step runs), reused along a sweep:
