@@ -32,16 +32,22 @@ cv::Mat coarse(const cv::Mat& image) {
   cv::Mat out;
   const cv::Size size(std::max(1, static_cast<int>(std::lround(image.cols * shrink))),
                       std::max(1, static_cast<int>(std::lround(image.rows * shrink))));
-  // Every second row when there are plenty (a view, no copy; read only): half the cost per frame, and a
-  // coarse pixel still averages many.
-  const cv::Mat rows = image.rows >= 4 * size.height
-                           ? cv::Mat(image.rows / 2, image.cols, image.type(), const_cast<uchar*>(image.ptr()), 2 * image.step[0])
-                           : image;
+  // Every second (third, ...) row when there are plenty, as many as leave two per coarse row (a view, no copy;
+  // read only): a fraction of the cost per frame, and a coarse pixel still averages many.
+  const int step = std::max(1, image.rows / (2 * size.height));
+  const cv::Mat rows(image.rows / step, image.cols, image.type(), const_cast<uchar*>(image.ptr()), step * image.step[0]);
   cv::resize(rows, out, size, 0.0, 0.0, cv::INTER_AREA);
-  // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated.
+  // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated (in colour,
+  // in every channel when one clipped: one mask, a third of the cost).
   cv::Mat clipped;
-  cv::resize(rows >= kClipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
-  out |= clipped > 0;
+  if (image.channels() == 1) {
+    clipped = rows >= kClipped;
+  } else {
+    cv::inRange(rows, cv::Scalar::all(0), cv::Scalar::all(kClipped - 1), clipped);
+    cv::bitwise_not(clipped, clipped);
+  }
+  cv::resize(clipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
+  out.setTo(cv::Scalar::all(255), clipped > 0);
   return out;
 }
 
@@ -63,18 +69,18 @@ namespace {
 // the gain `guess` (from * sqrt(guess), to / sqrt(guess)), is in both within what neither frame clips or
 // loses in quantisation there. Choosing by both alike keeps the ratios of moved texture symmetric about the
 // gain (choosing by one frame's value alone favours its darker or brighter pixels); 0 when too few are left.
-double median_ratio(const cv::Mat& from, const cv::Mat& to, double guess) {
+double median_ratio(const cv::Mat& from, const cv::Mat& to, double guess, int channel, std::vector<float>& ratios) {
   const double root = std::sqrt(guess);
   const double high = kBright / std::max(root, 1.0 / root), low = kDark * std::max(root, 1.0 / root);
-  std::vector<float> ratios;
-  ratios.reserve(from.total());
+  const int channels = from.channels();
+  ratios.clear();
   for (int y = 0; y < from.rows; ++y) {
-    const uchar* a = from.ptr<uchar>(y);
-    const uchar* b = to.ptr<uchar>(y);
-    for (int x = 0; x < from.cols; ++x) {
-      const double mid_a = a[x] * root, mid_b = b[x] / root;
+    const uchar* a = from.ptr<uchar>(y) + channel;
+    const uchar* b = to.ptr<uchar>(y) + channel;
+    for (int x = 0; x < from.cols; ++x, a += channels, b += channels) {
+      const double mid_a = *a * root, mid_b = *b / root;
       if (std::min(mid_a, mid_b) >= low && std::max(mid_a, mid_b) <= high)
-        ratios.push_back(static_cast<float>(b[x]) / static_cast<float>(std::max<uchar>(a[x], 1)));
+        ratios.push_back(static_cast<float>(*b) / static_cast<float>(std::max<uchar>(*a, 1)));
     }
   }
   if (ratios.size() < kMinPixels) return 0.0;
@@ -83,17 +89,25 @@ double median_ratio(const cv::Mat& from, const cv::Mat& to, double guess) {
   return static_cast<double>(*mid);
 }
 
+// estimate_gain of one channel of two images of as many channels.
+double channel_gain(const cv::Mat& from, const cv::Mat& to, int channel, std::vector<float>& ratios) {
+  // A first guess from all usable pixels, then the pixels chosen by that guess.
+  const double first = median_ratio(from, to, 1.0, channel, ratios);
+  if (!(first > 0.0)) return 1.0;
+  if (std::abs(first - 1.0) < 0.005) return first;  // chosen by a guess of 1 already (steady light: most frames)
+  const double second = median_ratio(from, to, first, channel, ratios);
+  return second > 0.0 ? second : first;
+}
+
 }  // namespace
 
 double estimate_gain(const cv::Mat& from, const cv::Mat& to) {
   if (from.type() != CV_8UC1 || to.type() != CV_8UC1)
     throw InvalidArgument("estimate_gain: the frames must be 8-bit single-channel images");
   if (from.size() != to.size()) throw InvalidArgument("estimate_gain: the frames differ in size");
-  // A first guess from all usable pixels, then the pixels chosen by that guess.
-  const double first = median_ratio(from, to, 1.0);
-  if (!(first > 0.0)) return 1.0;
-  const double second = median_ratio(from, to, first);
-  return second > 0.0 ? second : first;
+  std::vector<float> ratios;
+  ratios.reserve(from.total());
+  return channel_gain(from, to, 0, ratios);
 }
 
 std::vector<uchar> gain_table(double gain) {
@@ -107,14 +121,10 @@ Gains estimate_gains(const cv::Mat& from, const cv::Mat& to) {
   if (from.type() != CV_8UC3 || to.type() != CV_8UC3)
     throw InvalidArgument("estimate_gains: the frames must be 8-bit 3-channel images");
   if (from.size() != to.size()) throw InvalidArgument("estimate_gains: the frames differ in size");
-  double g[3];
-  for (int c = 0; c < 3; ++c) {
-    cv::Mat a, b;
-    cv::extractChannel(from, a, c);
-    cv::extractChannel(to, b, c);
-    g[c] = estimate_gain(a, b);
-  }
-  return {g[0], g[1], g[2]};
+  std::vector<float> ratios;
+  ratios.reserve(from.total());
+  const double b = channel_gain(from, to, 0, ratios), g = channel_gain(from, to, 1, ratios);
+  return {b, g, channel_gain(from, to, 2, ratios)};
 }
 
 cv::Mat undo_gain(const cv::Mat& bgr, const Gains& gain) {
