@@ -43,12 +43,7 @@ glm::dvec2 centre(int k) { return {90.0 + 2.0 * k, 80.0 + 1.0 * k}; }
 cv::Mat frame(int k, double gain) {
   const cv::Mat background = tracking_scenes::texture(kSize, {108, 122, 135}, 12.0, 11);
   const cv::Mat skin = tracking_scenes::texture(kSize, {80, 90, 100}, 12.0, 12);
-  // The skin moves with the disc (texture LK can follow).
-  cv::Mat moved;
-  const glm::dvec2 c = centre(k) - centre(0);
-  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, c.x, 0, 1, c.y);
-  cv::warpAffine(skin, moved, shift, kSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  return scaled(tracking_scenes::paint_disc(background, moved, centre(k).x, centre(k).y, kRadius), gain);
+  return scaled(tracking_scenes::paint_moved_disc(background, skin, centre(0), centre(k), kRadius), gain);
 }
 
 double iou_with_disc(const Points& p, int k) {

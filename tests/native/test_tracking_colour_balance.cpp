@@ -36,11 +36,7 @@ glm::dvec2 centre(int k) { return {90.0 + 2.0 * k, 80.0 + 1.0 * k}; }
 cv::Mat frame(int k, const cmocap::Gains& g) {
   const cv::Mat ground = tracking_scenes::texture(kSize, {80, 110, 115}, 12.0, 21);
   const cv::Mat skin = tracking_scenes::texture(kSize, {100, 110, 90}, 12.0, 22);
-  cv::Mat moved;
-  const glm::dvec2 c = centre(k) - centre(0);
-  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, c.x, 0, 1, c.y);
-  cv::warpAffine(skin, moved, shift, kSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
-  return cast(tracking_scenes::paint_disc(ground, moved, centre(k).x, centre(k).y, kRadius), g);
+  return cast(tracking_scenes::paint_moved_disc(ground, skin, centre(0), centre(k), kRadius), g);
 }
 
 double iou_with_disc(const Points& p, int k) {

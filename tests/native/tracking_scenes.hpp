@@ -49,4 +49,13 @@ inline cv::Mat paint_disc(const cv::Mat& background, const cv::Mat& skin, double
   return out;
 }
 
+// `background` with a disc of `radius` px at `to` painted from `skin` moved by to - from: the disc's texture
+// moves with it (LK can follow it).
+inline cv::Mat paint_moved_disc(const cv::Mat& background, const cv::Mat& skin, glm::dvec2 from, glm::dvec2 to, double radius) {
+  cv::Mat moved;
+  const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, to.x - from.x, 0, 1, to.y - from.y);
+  cv::warpAffine(skin, moved, shift, skin.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+  return paint_disc(background, moved, to.x, to.y, radius);
+}
+
 }  // namespace tracking_scenes
