@@ -20,13 +20,22 @@ constexpr size_t kMinPixels = 64;
 
 namespace {
 
+// 255 where a pixel of the 8-bit image (1 or 3 channels) may be clipped: any of its channels >= kClipped.
+cv::Mat clipped_pixels(const cv::Mat& image) {
+  if (image.channels() == 1) return image >= kClipped;
+  cv::Mat out;
+  cv::inRange(image, cv::Scalar::all(0), cv::Scalar::all(kClipped - 1), out);
+  cv::bitwise_not(out, out);
+  return out;
+}
+
 // coarse_grey / coarse_colour of an 8-bit image of 1 or 3 channels (each channel alike).
 cv::Mat coarse(const cv::Mat& image) {
   const double shrink = static_cast<double>(kCoarseSide) / std::max(image.cols, image.rows);
   if (image.empty()) return image.clone();
   if (shrink >= 1.0) {  // small enough already: only the near-saturated pixels marked
     cv::Mat out = image.clone();
-    out |= image >= kClipped;
+    out.setTo(cv::Scalar::all(255), clipped_pixels(image));
     return out;
   }
   cv::Mat out;
@@ -40,13 +49,7 @@ cv::Mat coarse(const cv::Mat& image) {
   // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated (in colour,
   // in every channel when one clipped: one mask, a third of the cost).
   cv::Mat clipped;
-  if (image.channels() == 1) {
-    clipped = rows >= kClipped;
-  } else {
-    cv::inRange(rows, cv::Scalar::all(0), cv::Scalar::all(kClipped - 1), clipped);
-    cv::bitwise_not(clipped, clipped);
-  }
-  cv::resize(clipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
+  cv::resize(clipped_pixels(rows), clipped, size, 0.0, 0.0, cv::INTER_AREA);
   out.setTo(cv::Scalar::all(255), clipped > 0);
   return out;
 }

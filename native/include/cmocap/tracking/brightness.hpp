@@ -21,8 +21,8 @@ struct Gains {
   bool operator!=(const Gains& o) const { return !(*this == o); }
 };
 
-// A grey frame (8-bit single-channel, else InvalidArgument) shrunk by area averaging (of every second row
-// when it has at least 4 per coarse row) to at most kCoarseSide px on its longer side, for estimate_gain:
+// A grey frame (8-bit single-channel, else InvalidArgument) shrunk by area averaging (of every second, third,
+// ... row, leaving two per coarse row) to at most kCoarseSide px on its longer side, for estimate_gain:
 // small motions shrink to a fraction of a px, and the estimate costs little. Coarse pixels covering any
 // near-saturated pixel (>= 250, maybe clipped) are set to 255, which estimate_gain skips.
 constexpr int kCoarseSide = 160;
@@ -35,7 +35,8 @@ cv::Mat coarse_grey(const cv::Mat& grey);
 // Throws InvalidArgument for images that are not 8-bit single-channel or differ in size.
 double estimate_gain(const cv::Mat& from, const cv::Mat& to);
 
-// coarse_grey of each channel of an 8-bit BGR frame (InvalidArgument otherwise), as one 3-channel image.
+// An 8-bit BGR frame (InvalidArgument otherwise) shrunk as coarse_grey shrinks a grey one, each channel alike;
+// coarse pixels covering a pixel with any channel near saturation are 255 in every channel.
 cv::Mat coarse_colour(const cv::Mat& bgr);
 
 // estimate_gain of each channel of two coarse_colour images (8-bit, 3 channels, same size; InvalidArgument
