@@ -142,6 +142,7 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
     (out / "masks").mkdir(parents=True)
     for k, (f, m) in enumerate(zip(frames, masks)):
         image, mask = cv2.imread(str(f)), cv2.imread(str(m), cv2.IMREAD_GRAYSCALE)
+        progress = k / max(len(frames) - 1, 1)  # 0 at the first frame, 1 at the last
         if kind == "shake" and k > 0:
             reach = 0.025 * image.shape[1]
             shift = np.float32([[1, 0, rng.uniform(-reach, reach)], [0, 1, rng.uniform(-reach, reach)]])
@@ -152,7 +153,7 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
             image = cv2.convertScaleAbs(image, alpha=rng.uniform(0.8, 1.2))
         elif kind in ("darken", "brighten"):
             end = 0.7 if kind == "darken" else 1.3
-            image = cv2.convertScaleAbs(image, alpha=1.0 + (end - 1.0) * k / max(len(frames) - 1, 1))
+            image = cv2.convertScaleAbs(image, alpha=1.0 + (end - 1.0) * progress)
         elif kind == "occlude":
             image, mask = occluded(image, mask, k, len(frames), occluder)
         elif kind == "zoom":
@@ -176,14 +177,12 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
             # The camera rolling (0 to 20 degrees about the frame's centre) or zooming in (1x to 1.5x) over the
             # clip: the motion changes steadily, not once (borders reflected; the mask's cut off where it leaves).
             h, w = mask.shape
-            s = k / max(len(frames) - 1, 1)
-            warp = cv2.getRotationMatrix2D((0.5 * (w - 1), 0.5 * (h - 1)), 20.0 * s if kind == "roll" else 0.0,
-                                           1.0 if kind == "roll" else 1.0 + 0.5 * s)
+            warp = cv2.getRotationMatrix2D((0.5 * (w - 1), 0.5 * (h - 1)), 20.0 * progress if kind == "roll" else 0.0,
+                                           1.0 if kind == "roll" else 1.0 + 0.5 * progress)
             image = cv2.warpAffine(image, warp, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
             mask = cv2.warpAffine(mask, warp, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
         elif kind == "cast":  # white balance drifting warmer over the clip: blue x1 -> 0.8, red x1 -> 1.2
-            s = k / max(len(frames) - 1, 1)
-            image = np.clip(image * np.array([1.0 - 0.2 * s, 1.0, 1.0 + 0.2 * s]), 0, 255).astype(np.uint8)
+            image = np.clip(image * np.array([1.0 - 0.2 * progress, 1.0, 1.0 + 0.2 * progress]), 0, 255).astype(np.uint8)
         elif kind == "desaturate":  # faded colours (dusk, haze, old film): saturation scaled by `saturation`
             hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV).astype(np.float32)
             hsv[:, :, 1] *= saturation

@@ -213,9 +213,8 @@ LogRatioTable::LogRatioTable(const std::vector<float>& log_outside, const std::v
 
 void LogRatioTable::set_gain(const Gains& gain) {
   const int stride[3] = {kBins * kBins, kBins, 1};  // B, G, R
-  std::vector<uchar> undone;
   for (int c = 0; c < 3; ++c) {
-    if (c == 0 || gain[c] != gain[c - 1]) undone = gain_table(gain[c]);  // tables are made for every search
+    const std::vector<uchar> undone = gain_table(gain[c]);
     std::copy(undone.begin(), undone.end(), undone_[c].begin());
     for (size_t v = 0; v < 256; ++v) offset_[c][v] = static_cast<uint16_t>((undone[v] >> kShift) * stride[c]);
   }

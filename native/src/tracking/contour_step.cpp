@@ -78,14 +78,8 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   const LogRatioTable* object_ratio = &run.model.object_ratio;
   if (closed && s.segment) {
     // The brightness since the key, followed from frame to frame (kept within a factor of 4).
-    if (follows_brightness(closed, s)) {
-      const Gains step = to.gain_from(from);
-      run.gain = {std::clamp(run.gain.b * step.b, 0.25, 4.0), std::clamp(run.gain.g * step.g, 0.25, 4.0),
-                  std::clamp(run.gain.r * step.r, 0.25, 4.0)};
-    }
-    const bool changed = std::abs(run.gain.b - 1.0) > kGainTolerance || std::abs(run.gain.g - 1.0) > kGainTolerance ||
-                         std::abs(run.gain.r - 1.0) > kGainTolerance;
-    const Gains gain = changed ? run.gain : Gains();
+    if (follows_brightness(closed, s)) run.gain = (run.gain * to.gain_from(from)).clamped(0.25, 4.0);
+    const Gains gain = run.gain.farthest_from_one() > kGainTolerance ? run.gain : Gains();
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;

@@ -3,6 +3,8 @@
 // one gain per colour channel and frame: estimated between consecutive frames, and undone before colours are
 // looked up in a model learned in another frame.
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -17,6 +19,10 @@ struct Gains {
   Gains(double blue, double green, double red) : b(blue), g(green), r(red) {}
   double operator[](int channel) const { return channel == 0 ? b : channel == 1 ? g : r; }
   double mean() const { return (b + g + r) / 3.0; }
+  // How far the channel furthest from 1 is from it.
+  double farthest_from_one() const { return std::max({std::abs(b - 1.0), std::abs(g - 1.0), std::abs(r - 1.0)}); }
+  Gains operator*(const Gains& o) const { return {b * o.b, g * o.g, r * o.r}; }
+  Gains clamped(double lo, double hi) const { return {std::clamp(b, lo, hi), std::clamp(g, lo, hi), std::clamp(r, lo, hi)}; }
   bool operator==(const Gains& o) const { return b == o.b && g == o.g && r == o.r; }
   bool operator!=(const Gains& o) const { return !(*this == o); }
 };
