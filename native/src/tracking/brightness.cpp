@@ -20,22 +20,13 @@ constexpr size_t kMinPixels = 64;
 
 namespace {
 
-// 255 where a pixel of the 8-bit image (1 or 3 channels) may be clipped: any of its channels >= kClipped.
-cv::Mat clipped_pixels(const cv::Mat& image) {
-  if (image.channels() == 1) return image >= kClipped;
-  cv::Mat out;
-  cv::inRange(image, cv::Scalar::all(0), cv::Scalar::all(kClipped - 1), out);
-  cv::bitwise_not(out, out);
-  return out;
-}
-
 // coarse_grey / coarse_colour of an 8-bit image of 1 or 3 channels (each channel alike).
 cv::Mat coarse(const cv::Mat& image) {
   const double shrink = static_cast<double>(kCoarseSide) / std::max(image.cols, image.rows);
   if (image.empty()) return image.clone();
   if (shrink >= 1.0) {  // small enough already: only the near-saturated pixels marked
     cv::Mat out = image.clone();
-    out.setTo(cv::Scalar::all(255), clipped_pixels(image));
+    out |= image >= kClipped;
     return out;
   }
   cv::Mat out;
@@ -46,11 +37,12 @@ cv::Mat coarse(const cv::Mat& image) {
   const int step = std::max(1, image.rows / (2 * size.height));
   const cv::Mat rows(image.rows / step, image.cols, image.type(), const_cast<uchar*>(image.ptr()), step * image.step[0]);
   cv::resize(rows, out, size, 0.0, 0.0, cv::INTER_AREA);
-  // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated (in colour,
-  // in every channel when one clipped: one mask, a third of the cost).
+  // A coarse pixel averaging clipped ones is too dark for its true brightness: marked as saturated, channel by
+  // channel (a clipped red says nothing about the blue: marking every channel lost the brightening clip's
+  // lowest frame, 0.72 -> 0.59).
   cv::Mat clipped;
-  cv::resize(clipped_pixels(rows), clipped, size, 0.0, 0.0, cv::INTER_AREA);
-  out.setTo(cv::Scalar::all(255), clipped > 0);
+  cv::resize(rows >= kClipped, clipped, size, 0.0, 0.0, cv::INTER_AREA);
+  out |= clipped > 0;
   return out;
 }
 
@@ -97,7 +89,6 @@ double channel_gain(const cv::Mat& from, const cv::Mat& to, int channel, std::ve
   // A first guess from all usable pixels, then the pixels chosen by that guess.
   const double first = median_ratio(from, to, 1.0, channel, ratios);
   if (!(first > 0.0)) return 1.0;
-  if (std::abs(first - 1.0) < 0.005) return first;  // chosen by a guess of 1 already (steady light: most frames)
   const double second = median_ratio(from, to, first, channel, ratios);
   return second > 0.0 ? second : first;
 }

@@ -42,7 +42,7 @@ cv::Mat coarse_grey(const cv::Mat& grey);
 double estimate_gain(const cv::Mat& from, const cv::Mat& to);
 
 // An 8-bit BGR frame (InvalidArgument otherwise) shrunk as coarse_grey shrinks a grey one, each channel alike;
-// coarse pixels covering a pixel with any channel near saturation are 255 in every channel.
+// coarse pixels covering a near-saturated value are 255 in that channel.
 cv::Mat coarse_colour(const cv::Mat& bgr);
 
 // estimate_gain of each channel of two coarse_colour images (8-bit, 3 channels, same size; InvalidArgument
