@@ -2,7 +2,7 @@
 """Pictures of what the tracker gets wrong on a DAVIS sequence: tracked contour (red, points as dots) over
 the true boundary (green) on chosen or the worst frames, with each frame's boundary F.
 
-    /usr/bin/python3 tools/bench/davis_overlay.py [--sequence DIR] [--keys K] [--variant ...] [--worst N]
+    /usr/bin/python3 tools/bench/davis_overlay.py [--sequence DIR] [--keys K] [--variant ...] [--perturb ...] [--worst N]
         [--frames 12,17] [--set name=value ...] [--out DIR] [--crop]
 
 Runs the shared protocol (as bench_tracking_davis.py does) and writes one PNG per frame to --out
@@ -21,6 +21,8 @@ def main():
     ap.add_argument("--sequence", default=str(bench.SHARED / "data" / "davis" / "horsejump-high"))
     ap.add_argument("--keys", type=int, default=10, help="key every K frames (0: unassisted)")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
+    ap.add_argument("--perturb", help="as bench_tracking_davis.py --perturb (applied after --variant)")
+    ap.add_argument("--occluder-width", type=float, default=0.05, help="--perturb occlude: the post's share of the width")
     ap.add_argument("--worst", type=int, default=4, help="draw the N worst frames")
     ap.add_argument("--frames", help="comma-separated frames to draw instead")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
@@ -33,6 +35,10 @@ def main():
     if args.variant:
         workdir = tempfile.TemporaryDirectory()
         args.sequence = bench.variant_sequence(args.sequence, args.variant, workdir.name)
+    if args.perturb:
+        perturb_dir = tempfile.TemporaryDirectory()
+        args.sequence = bench.perturbed_sequence(args.sequence, args.perturb, perturb_dir.name,
+                                                 occluder=args.occluder_width)
     sys.path.insert(0, str(bench.SHARED / "eval"))
     import contour_protocol as cp
     import cv2
