@@ -11,7 +11,10 @@ TrackSettings overrides (as bench_tracking_davis.py's --set); all run on the sam
         --config NAME=name=value,name=value [--config ...]
 
 e.g. --config prediction=segment=0,snake=0 --config search=snake=0 --config default=
-(an empty list is the defaults). Prints mean F, precision and recall per configuration and the per-frame F.
+(an empty list is the defaults). --true-prediction gives every step the true outline of frame f + 1 as its
+prediction (motion prediction off, the contour of mask f + 1 as the constant-velocity guess: what the
+refinement alone loses from a perfect prediction). Prints mean F, precision and recall per configuration and
+the per-frame F.
 Skips (exit 0) when ../shared is absent.
 """
 import argparse
@@ -45,6 +48,7 @@ def main():
     ap.add_argument("--every", type=int, default=1, help="step from every K-th frame")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
     ap.add_argument("--config", action="append", default=[], help="NAME=overrides (comma-separated name=value)")
+    ap.add_argument("--true-prediction", action="store_true", help="predict each step by the next frame's true outline")
     args = ap.parse_args()
     if not (davis.SHARED / "eval" / "contour_protocol.py").exists() or not pathlib.Path(args.sequence).is_dir():
         print("skipped: ../shared (protocol and DAVIS data) is absent")
@@ -64,11 +68,15 @@ def main():
     configs = [c.split("=", 1) for c in (args.config or ["default="])]
     rows = {}
     for name, overrides in configs:
-        settings = davis.make_settings(cmocap, [o for o in overrides.split(",") if o])
+        extra = ["predict_motion=0"] if args.true_prediction else []
+        settings = davis.make_settings(cmocap, [o for o in overrides.split(",") if o] + extra)
         scores, t0 = [], time.perf_counter()
         for f in starts:
             points = cp.initial_contour(masks[f], 200).astype("float64")
-            out, _, _ = cmocap.track_step(frames, f, f + 1, points, closed=True, settings=settings)
+            # The constant-velocity guess from `previous` through `points` is 2 points - previous: the truth.
+            truth = cp.initial_contour(masks[f + 1], 200).astype("float64") if args.true_prediction else None
+            previous = 2.0 * points - truth if args.true_prediction else None
+            out, _, _ = cmocap.track_step(frames, f, f + 1, points, previous=previous, closed=True, settings=settings)
             scores.append(prf(np.asarray(out), masks[f + 1], cp, np, cv2))
         rows[name] = (np.array(scores), time.perf_counter() - t0)
     print(f"{len(starts)} steps from frames {starts[0]}..{starts[-1]} (every {args.every}) of {pathlib.Path(args.sequence).name}")
