@@ -73,9 +73,9 @@ def main():
         scores, t0 = [], time.perf_counter()
         for f in starts:
             points = cp.initial_contour(masks[f], 200).astype("float64")
-            # The constant-velocity guess from `previous` through `points` is 2 points - previous: the truth.
-            truth = cp.initial_contour(masks[f + 1], 200).astype("float64") if args.true_prediction else None
-            previous = 2.0 * points - truth if args.true_prediction else None
+            previous = None
+            if args.true_prediction:  # the constant-velocity guess, 2 points - previous, is then the truth
+                previous = 2.0 * points - cp.initial_contour(masks[f + 1], 200).astype("float64")
             out, _, _ = cmocap.track_step(frames, f, f + 1, points, previous=previous, closed=True, settings=settings)
             scores.append(prf(np.asarray(out), masks[f + 1], cp, np, cv2))
         rows[name] = (np.array(scores), time.perf_counter() - t0)
