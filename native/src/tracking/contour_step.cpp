@@ -28,14 +28,17 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.current = points;
   run.before.clear();
   run.gain = Gains();
-  run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings) : AppearanceModel{};
+  // The colours of the key before, when this restart is a key reached while tracking (or a correction).
+  const AppearanceModel earlier = run.model;
+  const AppearanceModel* known = earlier.colours.empty() ? nullptr : &earlier;
+  run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings, known) : AppearanceModel{};
   run.sides = run.closed ? SideColours{} : side_colours(frame.bgr(), points, false);
   if (run.closed && run.settings.segment && !run.settings.graph_cut) {
     // Parts the given contour left out, found by its own colours; then the colours of what it now encloses.
     const Growth g = grow_region(frame.bgr(), points, run.model.object_ratio, run.settings);
     if (g.grown > 0.0) {
       run.current = g.points;
-      run.model = learn_appearance(frame.bgr(), g.points, run.settings);
+      run.model = learn_appearance(frame.bgr(), g.points, run.settings, known);
     }
   }
   run.whole = run.current;

@@ -13,6 +13,11 @@
 
 namespace cmocap {
 
+// At a key reached while tracking, the object's colours learned there count this much and those known before
+// the rest, so each earlier key's weight halves with every later one (docs/benchmarks.md, "Keys drawn across
+// something in front").
+constexpr double kKeyColourShare = 0.5;
+
 namespace {
 
 // GrabCut seeds its k-means from OpenCV's thread RNG: a fixed seed makes tracking reproducible, and the
@@ -52,10 +57,15 @@ bool learn_models(const cv::Mat& image, const cv::Mat& labels, cv::Mat& backgrou
 
 }  // namespace
 
-AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& s) {
+AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& s,
+                                 const AppearanceModel* earlier) {
   AppearanceModel model;
   if (!s.graph_cut) {
     model.colours = learn_boundary_colours(bgr, points, s);
+    // Blended only when binned alike (faded footage may stretch its colours differently at each key).
+    if (earlier && !earlier->colours.empty() && !model.colours.empty() && earlier->colours.stretch == model.colours.stretch)
+      cv::addWeighted(earlier->colours.inside, 1.0 - kKeyColourShare, model.colours.inside, kKeyColourShare, 0.0,
+                      model.colours.inside);
     model.object_ratio = LogRatioTable(model.colours, std::numeric_limits<float>::max());
     if (s.local_colours && !model.colours.empty()) model.local = learn_boundary_local_colours(bgr, points, model.colours);
     return model;

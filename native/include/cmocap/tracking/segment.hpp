@@ -31,8 +31,12 @@ struct AppearanceModel {
   LocalColours local;          // boundary search with settings.local_colours: the object's colours near each part
 };
 
-// Learns the inside colours of the closed contour `points` in the 8-bit BGR frame `bgr`.
-AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& settings);
+// Learns the inside colours of the closed contour `points` in the 8-bit BGR frame `bgr`. With `earlier` (the
+// boundary search's colours learned at an earlier key of the same tracking, binned alike), the object's
+// colours are the mean of those and the ones learned here: a key drawn across something in front (a post, to
+// keep the animal one contour) then does not teach the post as the animal.
+AppearanceModel learn_appearance(const cv::Mat& bgr, const Points& points, const TrackSettings& settings,
+                                 const AppearanceModel* earlier = nullptr);
 
 // `bgr` is the 8-bit colour frame in which `predicted` (closed) lies; with an empty model the inside
 // colours are learned from the prediction itself (GrabCut) or the prediction is kept (boundary search).
