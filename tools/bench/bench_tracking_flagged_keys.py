@@ -52,16 +52,9 @@ def greedy(cmocap, cp, np, frames, masks, settings, rounds, choose):
     return rows
 
 
-def evenly(cmocap, cp, np, frames, masks, settings, count):
-    """The row after `count` corrections at evenly spread frames, keyed in time order."""
-    last = len(masks) - 1
-    start = cp.initial_contour(masks[0]).astype(np.float64)
-    keys = {}
-    for f in sorted({round(last * (i + 1) / (count + 1)) for i in range(count)}):
-        points, _ = tracked(cmocap, frames, start, last, keys, settings)
-        keys[f] = cp.snap(points[f], masks[f]).astype(np.float64)
-    points, _ = tracked(cmocap, frames, start, last, keys, settings)
-    return scores(cp, np, points, masks, keys)
+def spread_frames(count, last):
+    """`count` frames spread evenly over 1..last, in time order."""
+    return sorted({round(last * (i + 1) / (count + 1)) for i in range(count)})
 
 
 def main():
@@ -99,7 +92,11 @@ def main():
                                lambda F, conf, keys: lowest(conf, keys))
         by_truth = greedy(cmocap, cp, np, frames, masks, settings, args.keys,
                           lambda F, conf, keys: lowest(np.r_[np.inf, F], keys))
-        spread = [by_confidence[0]] + [evenly(cmocap, cp, np, frames, masks, settings, n) for n in range(1, args.keys + 1)]
+        spread = [by_confidence[0]]
+        for n in range(1, args.keys + 1):  # keyed in time order, as the protocol keys
+            plan = spread_frames(n, len(masks) - 1)
+            spread.append(greedy(cmocap, cp, np, frames, masks, settings, len(plan),
+                                 lambda F, conf, keys, plan=plan: plan[len(keys)])[-1])
 
     print(f"{pathlib.Path(seq).name}: mean F over frames 1..{len(masks) - 1} (lowest frame, frames below 0.75) after N corrections")
     print(f"{'N':>2s} {'confidence':>22s} {'worst (oracle)':>22s} {'even':>22s}")
