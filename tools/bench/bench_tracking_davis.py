@@ -73,6 +73,11 @@ def overrides_only(doc):
     return args.set
 
 
+VARIANTS = ["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"]
+PERTURBATIONS = ["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
+                 "roll", "zoomin", "desaturate", "cast"]
+
+
 def variant_sequence(seq_dir, variant, workdir):
     """A renumbered copy (symbolic links) of seq_dir's frames and masks in the order `variant` names."""
     seq = pathlib.Path(seq_dir)
@@ -258,10 +263,9 @@ def main():
     ap.add_argument("--plot", default=str(ROOT / "docs" / "images" / "tracking_davis_f.png"))
     ap.add_argument("--json", help="write the full results here")
     ap.add_argument("--no-baselines", action="store_true")
-    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"])
+    ap.add_argument("--variant", choices=VARIANTS)
     ap.add_argument("--size", help="resample the sequence to WxH first, e.g. 1920x1080")
-    ap.add_argument("--perturb", choices=["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
-                             "roll", "zoomin", "desaturate", "cast"],
+    ap.add_argument("--perturb", choices=PERTURBATIONS,
                     help="perturb every frame (see above)")
     ap.add_argument("--occluder-width", type=float, default=0.05,
                     help="--perturb occlude: the post's width as a share of the image width")

@@ -60,8 +60,8 @@ def spread_frames(count, last):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--keys", type=int, default=6, help="corrections, at most")
-    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2", "every3", "reversed-every3"])
-    ap.add_argument("--perturb")
+    ap.add_argument("--variant", choices=davis.VARIANTS)
+    ap.add_argument("--perturb", choices=davis.PERTURBATIONS)
     ap.add_argument("--occluder-width", type=float, default=0.05)
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
     args = ap.parse_args()

@@ -21,7 +21,7 @@ def main():
     ap.add_argument("--sequence", default=str(bench.SHARED / "data" / "davis" / "horsejump-high"))
     ap.add_argument("--keys", type=int, default=10, help="key every K frames (0: unassisted)")
     ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
-    ap.add_argument("--perturb", help="as bench_tracking_davis.py --perturb (applied after --variant)")
+    ap.add_argument("--perturb", choices=bench.PERTURBATIONS, help="as bench_tracking_davis.py --perturb (after --variant)")
     ap.add_argument("--occluder-width", type=float, default=0.05, help="--perturb occlude: the post's share of the width")
     ap.add_argument("--worst", type=int, default=4, help="draw the N worst frames")
     ap.add_argument("--frames", help="comma-separated frames to draw instead")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -93,14 +94,20 @@ double channel_gain(const cv::Mat& from, const cv::Mat& to, int channel, std::ve
   return second > 0.0 ? second : first;
 }
 
+// The buffer of ratios for channel_gain, once both frames are checked: `type`, the same size.
+std::vector<float> ratio_buffer(const cv::Mat& from, const cv::Mat& to, int type, const std::string& what) {
+  if (from.type() != type || to.type() != type)
+    throw InvalidArgument(what + ": the frames must be 8-bit " + (type == CV_8UC1 ? "single-channel" : "3-channel") + " images");
+  if (from.size() != to.size()) throw InvalidArgument(what + ": the frames differ in size");
+  std::vector<float> ratios;
+  ratios.reserve(from.total());
+  return ratios;
+}
+
 }  // namespace
 
 double estimate_gain(const cv::Mat& from, const cv::Mat& to) {
-  if (from.type() != CV_8UC1 || to.type() != CV_8UC1)
-    throw InvalidArgument("estimate_gain: the frames must be 8-bit single-channel images");
-  if (from.size() != to.size()) throw InvalidArgument("estimate_gain: the frames differ in size");
-  std::vector<float> ratios;
-  ratios.reserve(from.total());
+  std::vector<float> ratios = ratio_buffer(from, to, CV_8UC1, "estimate_gain");
   return channel_gain(from, to, 0, ratios);
 }
 
@@ -112,11 +119,7 @@ std::vector<uchar> gain_table(double gain) {
 }
 
 Gains estimate_gains(const cv::Mat& from, const cv::Mat& to) {
-  if (from.type() != CV_8UC3 || to.type() != CV_8UC3)
-    throw InvalidArgument("estimate_gains: the frames must be 8-bit 3-channel images");
-  if (from.size() != to.size()) throw InvalidArgument("estimate_gains: the frames differ in size");
-  std::vector<float> ratios;
-  ratios.reserve(from.total());
+  std::vector<float> ratios = ratio_buffer(from, to, CV_8UC3, "estimate_gains");
   const double b = channel_gain(from, to, 0, ratios), g = channel_gain(from, to, 1, ratios);
   return {b, g, channel_gain(from, to, 2, ratios)};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "cmocap/contours/propagate.hpp"
 #include "cmocap/tracking/brightness.hpp"
@@ -29,7 +30,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.before.clear();
   run.gain = Gains();
   // The colours of the key before, when this restart is a key reached while tracking (or a correction).
-  const AppearanceModel earlier = run.model;
+  const AppearanceModel earlier = std::move(run.model);
   const AppearanceModel* known = earlier.colours.empty() ? nullptr : &earlier;
   run.model = run.closed && run.settings.segment ? learn_appearance(frame.bgr(), points, run.settings, known) : AppearanceModel{};
   run.sides = run.closed ? SideColours{} : side_colours(frame.bgr(), points, false);
