@@ -280,6 +280,22 @@ TEST(TrackingShared, AFrameThatFailsToLoadLeavesNoStaleFrameBehind) {
   EXPECT_EQ(cv::norm(again.bgr(), images[0], cv::NORM_INF), 0.0);
 }
 
+TEST(TrackingShared, AContourAloneGetsTheSameResultOnOneThreadAsOnTwo) {
+  // On two threads a lone contour's step runs beside the task that loads the next frame, and that task first
+  // computes the edge tiles where the contour is expected: who computes a tile must change nothing.
+  cmocap::InMemoryFrames frames(two_objects(8));
+  const int threads = cv::getNumThreads();
+  std::vector<std::vector<cmocap::TrackedFrame>> runs;
+  for (int n : {1, 2}) {
+    cv::setNumThreads(n);
+    runs.push_back(cmocap::track_range(frames, 0, 7, square(0, 24), {}, true, {}));
+  }
+  cv::setNumThreads(threads);
+  expect_same(runs[0], runs[1]);
+  const Points truth = square(7, 24);
+  for (size_t i = 0; i < truth.size(); ++i) EXPECT_LT(glm::distance(runs[1].back().points[i], truth[i]), 2.0);
+}
+
 TEST(TrackingShared, TheNextFrameLoadedAheadFailsOnlyWhenTrackingReachesIt) {
   // While a step runs, the sweep loads the frame after it: frame 4 cannot be read, so tracking to frame 3
   // must give what it gives on a clip that ends there, and only tracking into frame 4 raises.

@@ -59,6 +59,15 @@ std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points,
   return select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
 }
 
+void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, const TrackSettings& s) {
+  const double band = closed ? 0.0 : s.feature_band;
+  const cv::Rect roi = contour_box(points, band + 2.0, frame.grey().size());
+  if (roi.width < 3 || roi.height < 3) return;
+  const cv::Mat mask = contour_region_mask(points, closed, band, roi);
+  frame.corner_map(5).for_each_tile(roi, [](const cv::Mat&, cv::Rect) {},
+                                    [&](cv::Rect part) { return cv::countNonZero(mask(part - roi.tl())) > 0; });
+}
+
 std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
                                       const TrackSettings& s) {
   CornerFlows& cache = to.flows_from(from.index(), {s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon});

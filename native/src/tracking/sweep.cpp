@@ -12,6 +12,9 @@ namespace cmocap {
 
 namespace {
 
+// px around a contour's expected points whose edge-map tiles are computed ahead: most of what its snake reads.
+constexpr int kWarmRadius = 8;
+
 // Runs `work(k)` for k in [0, count) across OpenCV's threads and rethrows the first exception here.
 template <typename Work>
 void parallel(size_t count, const Work& work) {
@@ -26,6 +29,35 @@ void parallel(size_t count, const Work& work) {
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
 }
+
+// Where a contour's points will be if they move as in its last step.
+Points expected_next(const ContourRun& run) {
+  if (run.before.size() != run.current.size()) return run.current;
+  Points out(run.current.size());
+  for (size_t k = 0; k < out.size(); ++k) out[k] = 2.0 * run.current[k] - run.before[k];
+  return out;
+}
+
+// Computes the tiles of `map` within kWarmRadius px of `points` (ahead of the reads that need them).
+void warm_tiles_near(const TiledMap& map, const Points& points) {
+  const cv::Rect frame(0, 0, map.size().width, map.size().height);
+  const int r = kWarmRadius;
+  for (const glm::dvec2& p : points) {
+    const cv::Rect near = cv::Rect(static_cast<int>(p.x) - r, static_cast<int>(p.y) - r, 2 * r + 1, 2 * r + 1) & frame;
+    if (!near.empty()) map.for_each_tile(near, [](const cv::Mat&, cv::Rect) {});
+  }
+}
+
+// What a spare thread computes ahead for one contour stepping into `frame`: the edge tiles near where its
+// points are expected, then, if it picks corners there, its corner tiles (taken before the steps, which
+// change the contour's run).
+struct WarmAhead {
+  SharedFrame* frame;
+  const TiledMap* edges;
+  Points expected;
+  bool closed, corners;
+  const TrackSettings* settings;
+};
 
 }  // namespace
 
@@ -95,11 +127,14 @@ void Sweep::restart(size_t i, const Points& points) {
   corners_frame_[i] = -1;
 }
 
+bool Sweep::picks_corners_in(size_t i, int frame) const {
+  const int next = frame + dir_;
+  return legs_[i].settings.predict_motion && covers(legs_[i], next) && !legs_[i].anchors.count(next) && !carried(i, next);
+}
+
 void Sweep::pick_next_corners(size_t i, SharedFrame& frame) {
   corners_frame_[i] = -1;
-  const int next = frame.index() + dir_;
-  if (!legs_[i].settings.predict_motion || !covers(legs_[i], next) || legs_[i].anchors.count(next) || carried(i, next))
-    return;
+  if (!picks_corners_in(i, frame.index())) return;
   corners_[i] = motion_corners(frame, runs_[i].current, runs_[i].closed, runs_[i].settings);
   corners_frame_[i] = frame.index();
 }
@@ -224,8 +259,25 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
   };
   // Largest contours first: with several threads the last one to finish is then a small one.
   largest_first(leading);
+  // With a thread to spare, the loading task also computes map tiles the steps will read: the edge tiles
+  // first (the snake reads them mid-step), the corner tiles last (read at the step's end).
+  std::vector<WarmAhead> warm;
+  if (leading.size() < static_cast<size_t>(std::max(1, cv::getNumThreads())))
+    for (size_t i : leading)
+      if (!legs_[i].anchors.count(to)) {
+        SharedFrame& b = *frames.at(scale_[i]).second;
+        const SnakeSettings& snake = legs_[i].settings.snake_settings;
+        warm.push_back({&b, &b.edge_map(snake.edge_sigma, snake.edge_contrast), expected_next(runs_[i]), runs_[i].closed,
+                        picks_corners_in(i, to), &legs_[i].settings});
+      }
   parallel(leading.size() + 1, [&](size_t k) {
-    if (k == 0) return load_ahead(to, from);
+    if (k == 0) {
+      for (const WarmAhead& w : warm) warm_tiles_near(*w.edges, w.expected);
+      load_ahead(to, from);
+      for (const WarmAhead& w : warm)
+        if (w.corners) warm_motion_corners(*w.frame, w.expected, w.closed, *w.settings);
+      return;
+    }
     step(leading[k - 1]);
   });
   largest_first(following);

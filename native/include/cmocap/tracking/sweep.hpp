@@ -4,7 +4,10 @@
 // then the contours' steps run in parallel (cv::parallel_for_, as many threads as cv::getNumThreads()).
 // While the contours step, the next frame is loaded (and its pyramids built) as one more task, and each
 // contour picks its corners for the next step where it arrived: with two threads the frame-level work then
-// runs beside the contours' steps instead of before them.
+// runs beside the contours' steps instead of before them. With fewer contours stepping than threads, that
+// task also fills tiles of the edge and corner maps the contours will read in the frame they step into
+// (where their points will be if they move as in their last step): the values are the same whoever
+// computes them, and a lone outline's step then finds most of them made.
 // Each contour's result is exactly what it would be tracked alone, except a follower's (Leg::follow): it is
 // stepped after the others, carried along by the contour it follows. Contours are tracked on frames at their
 // working scale (settings.working_size): the frame work is shared by the contours of one scale, and their
@@ -64,6 +67,8 @@ class Sweep {
   // The frame-level work of one scale's stepping legs from frame a to b: pyramids, corners (those not
   // picked in a at the end of the step before), LK batches.
   void prepare_motion(SharedFrame& a, SharedFrame& b, const std::vector<size_t>& stepped);
+  // Leg i picks corners in `frame` (after stepping into it) for a step of its own beyond it.
+  bool picks_corners_in(size_t i, int frame) const;
   // Leg i's corners for its next step, picked in `frame` (where its contour now is), if it goes on.
   void pick_next_corners(size_t i, SharedFrame& frame);
   // Loads the frame after `to` (and its pyramids) into each scale's spare slot, if a leg goes on to it.
