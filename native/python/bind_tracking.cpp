@@ -338,7 +338,7 @@ so far and in all (frames between keys count twice: tracked back, then forward);
 tracking there (None or True goes on), and what is returned is what was final by then.
 Returns (points, confidence, outside): (F, N, 2) float64 with F = |end - start| + 1 frames in tracking order
 (the first is start_frame; fewer when progress stopped it: the start frame and the frames reached),
-(F,) confidence in [0, 1], (F, N) bool for points outside the image.
+(F,) confidence in [0, 1], (F, N) bool for points outside the image (tracked ones are returned on its border).
 IndexError for frames outside the clip; ValueError for too few points, NaN, wrong shapes, mismatched keys.
 The GIL is released while tracking; Ctrl-C raises KeyboardInterrupt after the frame being tracked.)doc");
 
@@ -478,7 +478,8 @@ tuple per contour, in order; the new frame is `frame`. IndexError when done. Rel
             const std::lock_guard<std::mutex> lock(t.mutex);
             return array_from_points(t.tracker->points(i));
           },
-          py::arg("index"), "Contour `index` at the current frame, (N, 2).");
+          py::arg("index"), "Contour `index` at the current frame, (N, 2): where tracking goes on from (points that left the "
+          "image where the motion took them, not on its border as advance() returns them).");
 
   m.def(
       "set_num_threads", [](int n) { cv::setNumThreads(n); }, py::arg("count"),

@@ -411,7 +411,7 @@ class FrameTracker:
     def __len__(self) -> int: ...
     def advance(self) -> List[FrameResult]: ...            # IndexError when done; releases the GIL
     def set_points(self, index: int, points: Points) -> None: ...  # a correction at the current frame
-    def points(self, index: int) -> npt.NDArray[np.float64]: ...
+    def points(self, index: int) -> npt.NDArray[np.float64]: ...  # where tracking goes on from (outside points unclamped)
 
 
 def set_num_threads(count: int) -> None: ...  # OpenCV's (and the tracker's) threads, process-wide; <0: default

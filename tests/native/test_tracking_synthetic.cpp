@@ -1,11 +1,13 @@
 // The tracker on synthetic frames with known motion: a textured disc that translates and rotates, a straight
-// edge moving along its normal, gravity on a flat image, and bad input.
+// edge moving along its normal, a disc leaving the image and coming back, gravity on a flat image, and bad
+// input.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <glm/geometric.hpp>
 
 #include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/frame_tracker.hpp"
 #include "cmocap/tracking/snake.hpp"
 #include "cmocap/tracking/tracker.hpp"
 #include "tracking_scenes.hpp"
@@ -199,6 +201,56 @@ TEST(TrackingSynthetic, BadInputRaisesAndPointsLeavingTheImageAreFlagged) {
   EXPECT_TRUE(out[0].outside[0]);
   EXPECT_FALSE(out[0].outside[1]);
   EXPECT_TRUE(out[0].outside[2]);
+}
+
+TEST(TrackingSynthetic, ADiscLeavingTheImageIsShownOnItsBorderAndComesBackWhole) {
+  // A textured disc moves left until a quarter of its width is out of the frame, then back. The points that
+  // left the image are flagged and returned on its border (x = 0); the tracking goes on from where the
+  // motion took them, so that the disc is whole again once it is back in.
+  const cv::Size size(160, 120);
+  const cv::Mat background = tracking_scenes::texture(size, {170, 160, 60}, 40.0, 1);
+  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 2);
+  const double radius = 30.0;
+  const auto centre = [](int t) { return glm::dvec2(t <= 5 ? 45.0 - 6.0 * t : 15.0 + 6.0 * (t - 5), 60.0); };
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t <= 10; ++t) frames.push_back(tracking_scenes::paint_moved_disc(background, skin, centre(0), centre(t), radius));
+  cmocap::InMemoryFrames provider(frames);
+  const auto tracked = cmocap::track_range(provider, 0, 10, tracking_scenes::circle(centre(0), radius, 40), {}, true, {});
+  ASSERT_EQ(tracked.size(), 11u);
+  for (const auto& f : tracked) {
+    SCOPED_TRACE("frame " + std::to_string(f.frame));
+    int flagged = 0;
+    for (size_t i = 0; i < f.points.size(); ++i) {
+      const glm::dvec2 p = f.points[i];
+      if (f.outside[i]) {
+        ++flagged;
+        EXPECT_EQ(p.x, 0.0);  // on the border, at the height where the outline left
+        EXPECT_LT(std::abs(glm::distance(p, centre(f.frame)) - radius), radius);
+      } else {
+        EXPECT_LT(std::abs(glm::distance(p, centre(f.frame)) - radius), 1.5) << "point " << i;
+      }
+    }
+    if (f.frame == 5) {
+      EXPECT_GE(flagged, 3);
+    }
+    if (f.frame <= 1 || f.frame == 10) {
+      EXPECT_EQ(flagged, 0);
+    }
+  }
+  // Frame by frame the same: advance() returns them on the border, points() where tracking goes on from.
+  cmocap::FrameTracker tracker(provider, 0, 10, {{tracking_scenes::circle(centre(0), radius, 40), true, {}}});
+  for (int f = 1; f <= 5; ++f) {
+    const cmocap::TrackedFrame got = tracker.advance()[0];
+    const cmocap::TrackedFrame& whole = tracked[static_cast<size_t>(f)];
+    const Points beyond = tracker.points(0);
+    for (size_t i = 0; i < got.points.size(); ++i) {
+      EXPECT_EQ(got.points[i].x, whole.points[i].x);
+      EXPECT_EQ(got.points[i].y, whole.points[i].y);
+      if (got.outside[i]) {
+        EXPECT_LT(beyond[i].x, -0.5);
+      }
+    }
+  }
 }
 
 TEST(TrackingSynthetic, SnakeSystemRowsEqualTheInverseTimesTheRightHandSide) {

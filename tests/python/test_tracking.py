@@ -182,8 +182,13 @@ def test_large_frames_are_tracked_at_the_working_size_and_answered_in_clip_pixel
 def test_points_leaving_the_image_are_flagged_not_an_error():
     frames = [np.full((40, 50, 3), 90, np.uint8)] * 2
     tri = np.array([[-4.0, 5.0], [20.0, 5.0], [10.0, 45.0]])
-    _, _, outside = cmocap.track_contour(frames, 0, tri, 1)
+    pts, _, outside = cmocap.track_contour(frames, 0, tri, 1)
     assert outside[0].tolist() == [True, False, True]
+    np.testing.assert_array_equal(pts[0], tri)  # the start as given
+    # Tracked points that left the image come back on its border (nearest pixel centre), still flagged.
+    assert outside[1].tolist() == [True, False, True]
+    assert pts[1][0][0] == 0.0 and pts[1][2][1] == 39.0
+    assert np.all((pts[1] >= 0) & (pts[1] <= [49, 39]))
 
 
 def test_bad_input_raises_the_documented_errors():

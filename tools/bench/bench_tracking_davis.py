@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3|pingpong] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast|pan]
         [--occluder-width SHARE] [--saturation SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
@@ -33,8 +33,10 @@ centre by an angle growing from 0 at the first frame to 20 degrees at the last (
 magnifies it about its centre by a factor growing from 1 to 1.5 (a camera zooming in, an animal coming closer;
 the subject partly leaves the frame); `desaturate` keeps --saturation of each pixel's HSV saturation (default 0.3:
 faded colours, between the clip as it is and `grey`); `cast` drifts the white balance warmer over the clip
-(blue scaled from 1 at the first frame to 0.8 at the last, red from 1 to 1.2: auto white balance).
-Frames are rewritten as JPEG (quality 95).
+(blue scaled from 1 at the first frame to 0.8 at the last, red from 1 to 1.2: auto white balance); `pan`
+moves every frame left by 0.35 of the image width times sin(pi t) over the clip (t from 0 to 1; the right
+border repeated), a camera panning ahead of the animal so that up to about a third of it leaves the frame at
+the left and comes back. Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
 outline: K points evenly along the outline, each moved along its normal by a random amount within +-PX px
@@ -75,7 +77,7 @@ def overrides_only(doc):
 
 VARIANTS = ["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"]
 PERTURBATIONS = ["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
-                 "roll", "zoomin", "desaturate", "cast"]
+                 "roll", "zoomin", "desaturate", "cast", "pan"]
 
 
 def variant_sequence(seq_dir, variant, workdir):
@@ -186,6 +188,11 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
                                            1.0 if kind == "roll" else 1.0 + 0.5 * progress)
             image = cv2.warpAffine(image, warp, (w, h), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
             mask = cv2.warpAffine(mask, warp, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
+        elif kind == "pan":
+            h, w = mask.shape
+            shift = np.float32([[1, 0, -0.35 * w * np.sin(np.pi * progress)], [0, 1, 0]])
+            image = cv2.warpAffine(image, shift, (w, h), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+            mask = cv2.warpAffine(mask, shift, (w, h), flags=cv2.INTER_NEAREST, borderValue=0)
         elif kind == "cast":  # white balance drifting warmer over the clip: blue x1 -> 0.8, red x1 -> 1.2
             image = np.clip(image * np.array([1.0 - 0.2 * progress, 1.0, 1.0 + 0.2 * progress]), 0, 255).astype(np.uint8)
         elif kind == "desaturate":  # faded colours (dusk, haze, old film): saturation scaled by `saturation`

@@ -183,7 +183,7 @@ bool track_stage(FrameProvider& frames, const std::vector<ContourTrack>& contour
 }  // namespace
 
 FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vector<Contour> contours)
-    : start_(start), end_(end), count_(contours.size()) {
+    : start_(start), end_(end), count_(contours.size()), frame_size_(frames.frame_size()) {
   check_frame(frames, start, "start");
   check_frame(frames, end, "end");
   if (contours.empty()) throw InvalidArgument("frame tracker: no contours");
@@ -208,7 +208,8 @@ std::vector<TrackedFrame> FrameTracker::advance() {
   std::vector<std::optional<TrackedFrame>> step = sweep_->advance();
   std::vector<TrackedFrame> out;
   out.reserve(step.size());
-  for (auto& s : step) out.push_back(std::move(*s));
+  // As the caller gets them: on the image (the start is an anchor: its frame is never stepped into).
+  for (auto& s : step) out.push_back(on_image(std::move(*s), frame_size_));
   return out;
 }
 
@@ -254,9 +255,13 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     going = track_stage(frames, contours, plans, later, carriers, forward, backward, progress, done, total);
   }
 
-  // (Stopped early: the frames each leg forward reached.)
+  // (Stopped early: the frames each leg forward reached.) Tracked frames as the caller gets them, on the image.
   std::vector<std::vector<TrackedFrame>> out;
-  for (size_t k = 0; k < n; ++k) out.push_back(reached_frames(contours[k], forward[k], frames.frame_size()));
+  for (size_t k = 0; k < n; ++k) {
+    out.push_back(reached_frames(contours[k], forward[k], frames.frame_size()));
+    for (TrackedFrame& f : out.back())
+      if (!plans[k].anchors.count(f.frame)) f = on_image(std::move(f), frames.frame_size());
+  }
   return out;
 }
 

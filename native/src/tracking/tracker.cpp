@@ -1,5 +1,6 @@
 #include "cmocap/tracking/tracker.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "cmocap/core/errors.hpp"
@@ -14,6 +15,13 @@ std::vector<bool> outside_image(const Points& points, cv::Size size) {
     out[i] = !(points[i].x >= -0.5 && points[i].y >= -0.5 && points[i].x <= size.width - 0.5 &&
                points[i].y <= size.height - 0.5);
   return out;
+}
+
+TrackedFrame on_image(TrackedFrame tracked, cv::Size size) {
+  for (size_t i = 0; i < tracked.points.size(); ++i)
+    if (tracked.outside[i])
+      tracked.points[i] = {std::clamp(tracked.points[i].x, 0.0, size.width - 1.0), std::clamp(tracked.points[i].y, 0.0, size.height - 1.0)};
+  return tracked;
 }
 
 TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size clip) {
@@ -43,7 +51,7 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
   ContourRun run(closed, settings);
   restart_run(run, a, scale.to_working(at_from));
   run.before = scale.to_working(before);
-  return in_clip(scale, step_run(run, a, b), frames.frame_size());
+  return on_image(in_clip(scale, step_run(run, a, b), frames.frame_size()), frames.frame_size());
 }
 
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,

@@ -43,11 +43,14 @@ class FrameTracker {
   std::vector<TrackedFrame> advance();
   // Replaces contour i at the current frame (a user's correction, or a key): tracking goes on from it.
   void set_points(size_t i, const Points& points);
+  // Contour i where tracking goes on from: as advance() returned it, except that points which left the image
+  // are where the motion took them, not on its border (TrackedFrame::outside).
   Points points(size_t i) const;
 
  private:
   int start_, end_;
   size_t count_;
+  cv::Size frame_size_;
   std::unique_ptr<Sweep> sweep_;
 };
 

@@ -20,7 +20,11 @@ struct TrackedFrame {
   // inliers), agreement of prediction and segmentation, edge strength under the points and (closed
   // contours) the key's colours across it (docs/api.md, "Confidence").
   double confidence = 0.0;
-  std::vector<bool> outside;  // per point: outside the image (x or y beyond the pixel centres' range +-0.5)
+  // Per point: outside the image (x or y beyond the pixel centres' range +-0.5). A tracked point that left
+  // the image is returned on the image's border (its nearest pixel centre), where the visible outline meets
+  // the frame's edge; the tracking itself goes on from where the motion took it, so that the part comes
+  // back when it re-enters. Given points (starts, keys) are returned as given.
+  std::vector<bool> outside;
 };
 
 // Told after each frame of a long tracking call how many contour-frames are done of how many; returns
@@ -50,6 +54,10 @@ std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end,
 
 // The flags of TrackedFrame::outside for an image of `size`.
 std::vector<bool> outside_image(const Points& points, cv::Size size);
+
+// `tracked` as its caller gets it from an image of `size`: the points flagged outside moved onto the image's
+// nearest pixel centre (flags unchanged).
+TrackedFrame on_image(TrackedFrame tracked, cv::Size size);
 
 // A result tracked at the working scale, in the pixels of a clip of size `clip` (points and outside flags).
 TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size clip);
