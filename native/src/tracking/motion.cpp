@@ -40,6 +40,14 @@ glm::dvec2 apply(const cv::Mat& h, glm::dvec2 p) {
           (h.at<double>(1, 0) * p.x + h.at<double>(1, 1) * p.y + h.at<double>(1, 2)) / w};
 }
 
+// Where a contour's motion corners are picked: its box, and a mask of the inside of a closed contour
+// (outside is background moving its own way) or both sides of an open one. Empty roi: too small.
+std::pair<cv::Rect, cv::Mat> corner_region(const Points& points, bool closed, const TrackSettings& s, cv::Size size) {
+  const cv::Rect roi = contour_box(points, s.feature_band + 2.0, size);
+  if (roi.width < 3 || roi.height < 3) return {};
+  return {roi, contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi)};
+}
+
 }  // namespace
 
 Points apply_motion(const cv::Mat& h, const Points& points) {
@@ -49,10 +57,8 @@ Points apply_motion(const cv::Mat& h, const Points& points) {
 }
 
 std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points, bool closed, const TrackSettings& s) {
-  const cv::Rect roi = contour_box(points, s.feature_band + 2.0, from.grey().size());
-  if (roi.width < 3 || roi.height < 3) return {};
-  // Closed contours: corners inside only (outside is background moving its own way); open ones: both sides.
-  cv::Mat mask = contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi);
+  auto [roi, mask] = corner_region(points, closed, s, from.grey().size());
+  if (roi.empty()) return {};
   // 2 px in from the outline (a round-capped line over it: the cost of the outline, not of the region).
   if (closed) cv::polylines(mask, std::vector<std::vector<cv::Point>>{integer_polyline(points, roi.tl())}, true, 0, 5);
   // Shi-Tomasi corners (5 px blocks, quality 0.005 of the best, 4 px apart) from the frame's shared map.
@@ -60,12 +66,11 @@ std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points,
 }
 
 void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, const TrackSettings& s) {
-  const double band = closed ? 0.0 : s.feature_band;
-  const cv::Rect roi = contour_box(points, band + 2.0, frame.grey().size());
-  if (roi.width < 3 || roi.height < 3) return;
-  const cv::Mat mask = contour_region_mask(points, closed, band, roi);
+  const auto region = corner_region(points, closed, s, frame.grey().size());
+  const cv::Rect& roi = region.first;
+  if (roi.empty()) return;
   frame.corner_map(5).for_each_tile(roi, [](const cv::Mat&, cv::Rect) {},
-                                    [&](cv::Rect part) { return cv::countNonZero(mask(part - roi.tl())) > 0; });
+                                    [&](cv::Rect part) { return cv::countNonZero(region.second(part - roi.tl())) > 0; });
 }
 
 std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,

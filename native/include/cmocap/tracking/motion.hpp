@@ -27,12 +27,12 @@ Points apply_motion(const cv::Mat& h, const Points& points);
 std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points, bool closed,
                                         const TrackSettings& settings);
 
-// LK forward from `from` to `to` and back of each corner, through the frames' shared cache: a corner already
-// tracked between these frames with these LK settings (by another contour) is not tracked again.
 // Computes the tiles of `frame`'s corner map that motion_corners reads for the contour `points` (ahead of
 // that call, on a thread that would otherwise wait).
 void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, const TrackSettings& settings);
 
+// LK forward from `from` to `to` and back of each corner, through the frames' shared cache: a corner already
+// tracked between these frames with these LK settings (by another contour) is not tracked again.
 std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
                                       const TrackSettings& settings);
 
