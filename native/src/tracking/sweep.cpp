@@ -30,12 +30,9 @@ void parallel(size_t count, const Work& work) {
     if (e) std::rethrow_exception(e);
 }
 
-// Where a contour's points will be if they move as in its last step.
+// Where a contour's points will be if they move as in its last step (step_run's constant-velocity guess).
 Points expected_next(const ContourRun& run) {
-  if (run.before.size() != run.current.size()) return run.current;
-  Points out(run.current.size());
-  for (size_t k = 0; k < out.size(); ++k) out[k] = 2.0 * run.current[k] - run.before[k];
-  return out;
+  return run.before.size() == run.current.size() ? extrapolate_contour(run.before, 0, run.current, 1, 2) : run.current;
 }
 
 // Computes the tiles of `map` within kWarmRadius px of `points` (ahead of the reads that need them).
