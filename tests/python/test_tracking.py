@@ -179,6 +179,23 @@ def test_large_frames_are_tracked_at_the_working_size_and_answered_in_clip_pixel
     assert not outside.any()
 
 
+def test_a_contour_of_a_few_points_is_tracked_with_points_between_and_returned_with_its_own():
+    # The square's 4 corners, 39 px apart: with max_spacing 5 the tracker works on 32 points, gives back 4.
+    frames = square_scene()
+    corners = square_points(0, n=4)
+    s = subpixel_settings()
+    assert s.max_spacing == 0.0 and "px" in cmocap.TrackSettings.max_spacing.__doc__
+    s.max_spacing = 5.0
+    pts, _, outside = cmocap.track_contour(frames, 0, corners, 5, keys={3: square_points(3, n=4)}, settings=s)
+    assert pts.shape == (6, 4, 2) and outside.shape == (6, 4)
+    np.testing.assert_array_equal(pts[0], corners)
+    np.testing.assert_array_equal(pts[3], square_points(3, n=4))
+    np.testing.assert_allclose(pts[5], square_points(5, n=4), atol=2.0)
+    one, _, _ = cmocap.track_step(frames, 0, 1, corners, settings=s)
+    assert one.shape == (4, 2)
+    np.testing.assert_allclose(one, square_points(1, n=4), atol=2.0)
+
+
 def test_points_leaving_the_image_are_flagged_not_an_error():
     frames = [np.full((40, 50, 3), 90, np.uint8)] * 2
     tri = np.array([[-4.0, 5.0], [20.0, 5.0], [10.0, 45.0]])

@@ -279,6 +279,8 @@ def main():
     ap.add_argument("--saturation", type=float, default=0.3,
                     help="--perturb desaturate: the share of each pixel's saturation kept")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    ap.add_argument("--points", type=int, default=200,
+                    help="the protocol's contour points (its n; 50 is the speed bench's contours)")
     ap.add_argument("--drawn-start", metavar="K:PX", help="frame 0's contour clicked at K points, each off by up to PX px")
     ap.add_argument("--keys-from-masks", action="store_true",
                     help="diagnostic: start assisted segments from the key's mask outline, not the snapped points")
@@ -324,7 +326,7 @@ def main():
             c = {}
             fn = cmocap_tracker(cmocap, settings, c, key_outlines, drawn) if name == "cmocap" else trackers[name]
             t0 = time.perf_counter()
-            r = cp.run(fn, args.sequence, key_every=keys)
+            r = cp.run(fn, args.sequence, key_every=keys, n=args.points)
             r["seconds"] = time.perf_counter() - t0
             results[(name, keys)] = r
             conf[(name, keys)] = c

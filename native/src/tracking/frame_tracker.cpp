@@ -191,8 +191,9 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
   for (size_t i = 0; i < contours.size(); ++i) {
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
     check_follow(contours, i, contours[i].follow);
-    legs.push_back({start, end, {{start, std::move(contours[i].points)}}, contours[i].closed, contours[i].settings, {},
-                    contours[i].follow, {}});
+    subdivisions_.push_back(tracking_subdivision({&contours[i].points}, contours[i].closed, contours[i].settings, frame_size_));
+    legs.push_back({start, end, {{start, subdivisions_.back().apply(contours[i].points)}}, contours[i].closed,
+                    contours[i].settings, {}, contours[i].follow, {}});
   }
   sweep_ = std::make_unique<Sweep>(frames, end >= start ? 1 : -1, std::move(legs));
 }
@@ -209,26 +210,30 @@ std::vector<TrackedFrame> FrameTracker::advance() {
   std::vector<TrackedFrame> out;
   out.reserve(step.size());
   // As the caller gets them: on the image (the start is an anchor: its frame is never stepped into).
-  for (auto& s : step) out.push_back(on_image(std::move(*s), frame_size_));
+  for (size_t i = 0; i < step.size(); ++i) out.push_back(on_image(given_points(subdivisions_[i], std::move(*step[i])), frame_size_));
   return out;
 }
 
 void FrameTracker::set_points(size_t i, const Points& points) {
   if (i >= count_) throw OutOfRange("frame tracker: no contour " + std::to_string(i) + " (has " + std::to_string(count_) + ")");
-  sweep_->restart(i, points);
+  const Subdivision& sub = subdivisions_[i];
+  if (points.size() != sub.given_size())
+    throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
+                          std::to_string(sub.given_size()));
+  validate_contour(points, sub.closed, "contour");
+  sweep_->restart(i, sub.apply(points));
 }
 
 Points FrameTracker::points(size_t i) const {
   if (i >= count_) throw OutOfRange("frame tracker: no contour " + std::to_string(i) + " (has " + std::to_string(count_) + ")");
-  return sweep_->points(i);
+  return subdivisions_[i].pick(sweep_->points(i));
 }
 
-std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
-                                                      const TrackProgress& progress) {
-  for (size_t k = 0; k < contours.size(); ++k) {
-    check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
-    check_follow(contours, k, contours[k].follow);
-  }
+namespace {
+
+// track_contours of valid contours.
+std::vector<std::vector<TrackedFrame>> track_valid(FrameProvider& frames, const std::vector<ContourTrack>& contours,
+                                                   const TrackProgress& progress) {
   const size_t n = contours.size();
   std::vector<ContourPlan> plans;
   for (const ContourTrack& c : contours) plans.push_back(plan(c));
@@ -262,6 +267,30 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     for (TrackedFrame& f : out.back())
       if (!plans[k].anchors.count(f.frame)) f = on_image(std::move(f), frames.frame_size());
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
+                                                      const TrackProgress& progress) {
+  for (size_t k = 0; k < contours.size(); ++k) {
+    check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
+    check_follow(contours, k, contours[k].follow);
+  }
+  // Tracked with points added between those too far apart; returned with the contours' own.
+  std::vector<ContourTrack> subdivided = contours;
+  std::vector<Subdivision> subs;
+  for (ContourTrack& c : subdivided) {
+    std::vector<const Points*> versions{&c.points};
+    for (const auto& key : c.keys) versions.push_back(&key.second);
+    subs.push_back(tracking_subdivision(versions, c.closed, c.settings, frames.frame_size()));
+    c.points = subs.back().apply(c.points);
+    for (auto& key : c.keys) key.second = subs.back().apply(key.second);
+  }
+  std::vector<std::vector<TrackedFrame>> out = track_valid(frames, subdivided, progress);
+  for (size_t k = 0; k < out.size(); ++k)
+    for (TrackedFrame& f : out[k]) f = given_points(subs[k], std::move(f));
   return out;
 }
 

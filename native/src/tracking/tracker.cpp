@@ -31,6 +31,22 @@ TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size c
   return working;
 }
 
+Subdivision tracking_subdivision(const std::vector<const Points*>& versions, bool closed, const TrackSettings& settings,
+                                 cv::Size clip) {
+  const WorkingScale scale = working_scale(clip, settings.working_size);
+  std::vector<Points> working;
+  for (const Points* v : versions) working.push_back(scale.to_working(*v));
+  std::vector<const Points*> in_working;
+  for (const Points& w : working) in_working.push_back(&w);
+  return subdivision_for(in_working, closed, settings.max_spacing);
+}
+
+TrackedFrame given_points(const Subdivision& sub, TrackedFrame tracked) {
+  tracked.points = sub.pick(tracked.points);
+  tracked.outside = sub.pick(tracked.outside);
+  return tracked;
+}
+
 TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& at_from, const Points& before,
                         bool closed, const TrackSettings& settings) {
   for (const auto& [index, what] : {std::pair{from, "from"}, std::pair{to, "to"}})
@@ -44,14 +60,17 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
       throw InvalidArgument("previous contour has " + std::to_string(before.size()) + " points, the contour " +
                             std::to_string(at_from.size()));
   }
+  std::vector<const Points*> versions{&at_from};
+  if (!before.empty()) versions.push_back(&before);
+  const Subdivision sub = tracking_subdivision(versions, closed, settings, frames.frame_size());
   const WorkingScale scale = working_scale(frames.frame_size(), settings.working_size);
   SharedFrames shared(frames, scale);
   SharedFrame& a = shared.get(from);
   SharedFrame& b = shared.get(to, from);
   ContourRun run(closed, settings);
-  restart_run(run, a, scale.to_working(at_from));
-  run.before = scale.to_working(before);
-  return on_image(in_clip(scale, step_run(run, a, b), frames.frame_size()), frames.frame_size());
+  restart_run(run, a, scale.to_working(sub.apply(at_from)));
+  if (!before.empty()) run.before = scale.to_working(sub.apply(before));
+  return on_image(given_points(sub, in_clip(scale, step_run(run, a, b), frames.frame_size())), frames.frame_size());
 }
 
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,

@@ -51,6 +51,7 @@ class FrameTracker {
   int start_, end_;
   size_t count_;
   cv::Size frame_size_;
+  std::vector<Subdivision> subdivisions_;  // each contour's, for its tracking (tracking_subdivision)
   std::unique_ptr<Sweep> sweep_;
 };
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cmocap/contours/contour.hpp"
+#include "cmocap/contours/subdivide.hpp"
 #include "cmocap/images/frames.hpp"
 #include "cmocap/tracking/settings.hpp"
 #include "cmocap/tracking/working_scale.hpp"
@@ -61,5 +62,13 @@ TrackedFrame on_image(TrackedFrame tracked, cv::Size size);
 
 // A result tracked at the working scale, in the pixels of a clip of size `clip` (points and outside flags).
 TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size clip);
+
+// How a contour given as `versions` (clip px: its start and keys) is subdivided for tracking with `settings` on
+// a clip of size `clip`: settings.max_spacing is in working px.
+Subdivision tracking_subdivision(const std::vector<const Points*>& versions, bool closed, const TrackSettings& settings,
+                                 cv::Size clip);
+
+// A frame tracked with the contour subdivided by `sub`, with only the contour's own points (and flags).
+TrackedFrame given_points(const Subdivision& sub, TrackedFrame tracked);
 
 }  // namespace cmocap
