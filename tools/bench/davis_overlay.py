@@ -3,7 +3,7 @@
 the true boundary (green) on chosen or the worst frames, with each frame's boundary F.
 
     /usr/bin/python3 tools/bench/davis_overlay.py [--sequence DIR] [--keys K] [--variant ...] [--perturb ...] [--worst N]
-        [--frames 12,17] [--set name=value ...] [--out DIR] [--crop]
+        [--frames 12,17] [--set name=value ...] [--points N] [--out DIR] [--crop]
 
 Runs the shared protocol (as bench_tracking_davis.py does) and writes one PNG per frame to --out
 (default /tmp/davis_overlay). --crop cuts each picture to the object's box. Skips when ../shared is absent.
@@ -20,12 +20,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sequence", default=str(bench.SHARED / "data" / "davis" / "horsejump-high"))
     ap.add_argument("--keys", type=int, default=10, help="key every K frames (0: unassisted)")
-    ap.add_argument("--variant", choices=["reversed", "every2", "reversed-every2"])
+    ap.add_argument("--variant", choices=bench.VARIANTS)
     ap.add_argument("--perturb", choices=bench.PERTURBATIONS, help="as bench_tracking_davis.py --perturb (after --variant)")
     ap.add_argument("--occluder-width", type=float, default=0.05, help="--perturb occlude: the post's share of the width")
     ap.add_argument("--worst", type=int, default=4, help="draw the N worst frames")
     ap.add_argument("--frames", help="comma-separated frames to draw instead")
     ap.add_argument("--set", action="append", default=[], help="TrackSettings override name=value")
+    ap.add_argument("--points", type=int, default=200, help="the protocol's contour points (as bench_tracking_davis.py)")
     ap.add_argument("--out", default="/tmp/davis_overlay")
     ap.add_argument("--crop", action="store_true")
     args = ap.parse_args()
@@ -55,7 +56,7 @@ def main():
             tracked[f] = np.asarray(out[k])
         return out
 
-    result = cp.run(track_segment, args.sequence, key_every=args.keys)
+    result = cp.run(track_segment, args.sequence, key_every=args.keys, n=args.points)
     per_frame = {int(k): v["F"] for k, v in result["per_frame"].items()}
     print(f"mean F {result['mean_F']:.3f}, min {result['min_F']:.3f}")
     frames = ([int(f) for f in args.frames.split(",")] if args.frames
