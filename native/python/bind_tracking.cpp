@@ -179,9 +179,9 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
                      "Longer side of the image the contour is tracked on, px: larger frames are scaled down to it "
                      "and every px setting is in its pixels (0: the clip's own pixels). Default 960.")
       .def_readwrite("max_spacing", &TrackSettings::max_spacing,
-                     "The farthest apart neighbouring points are tracked, px: farther apart, points are added between "
-                     "them for the tracking and the contour's own are returned (0: no limit). Default 0; 8 for contours drawn with "
-                     "a few points.")
+                     "The farthest apart neighbouring points are tracked, px: farther apart, points are added "
+                     "between them for the tracking and the contour's own are returned (0: no limit). Default 0; 8 "
+                     "for contours drawn with a few points.")
       .def_readwrite("predict_motion", &TrackSettings::predict_motion,
                      "Predict motion from Lucas-Kanade corners inside (closed) or near (open) the contour. Default True.")
       .def_readwrite("lk_window", &TrackSettings::lk_window, "LK window side, px. Default 11.")

@@ -191,7 +191,8 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
   for (size_t i = 0; i < contours.size(); ++i) {
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
     check_follow(contours, i, contours[i].follow);
-    subdivisions_.push_back(tracking_subdivision({&contours[i].points}, contours[i].closed, contours[i].settings, frame_size_));
+    subdivisions_.push_back(
+        tracking_subdivision({&contours[i].points}, contours[i].closed, contours[i].settings, frame_size_));
     legs.push_back({start, end, {{start, subdivisions_.back().apply(contours[i].points)}}, contours[i].closed,
                     contours[i].settings, {}, contours[i].follow, {}});
   }
@@ -210,7 +211,8 @@ std::vector<TrackedFrame> FrameTracker::advance() {
   std::vector<TrackedFrame> out;
   out.reserve(step.size());
   // As the caller gets them: on the image (the start is an anchor: its frame is never stepped into).
-  for (size_t i = 0; i < step.size(); ++i) out.push_back(on_image(given_points(subdivisions_[i], std::move(*step[i])), frame_size_));
+  for (size_t i = 0; i < step.size(); ++i)
+    out.push_back(on_image(given_points(subdivisions_[i], std::move(*step[i])), frame_size_));
   return out;
 }
 

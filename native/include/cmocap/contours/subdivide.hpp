@@ -32,11 +32,13 @@ struct Subdivision {
   }
 };
 
+// The most points a subdivided contour has: beyond it the spacing is widened (far-flung points would cost
+// without bound).
+constexpr size_t kMaxSubdividedPoints = 2000;
+
 // The subdivision for a contour given as `versions` (its start and its keys, with the same number of points;
 // px): each edge cut into as many pieces as its longest version needs for pieces no longer than
 // `max_spacing` px (0 or less: none cut), the same for every version so that they keep one point count.
-// At most kMaxSubdividedPoints points in all: beyond that the spacing is widened.
-constexpr size_t kMaxSubdividedPoints = 2000;
 Subdivision subdivision_for(const std::vector<const Points*>& versions, bool closed, double max_spacing);
 
 }  // namespace cmocap
