@@ -141,6 +141,25 @@ def test_track_carries_a_follower_with_the_contour_it_follows(moving_square, tmp
     assert "top: follows 'body', which is not being tracked: tracked on its own" in capsys.readouterr().err
 
 
+def test_track_takes_the_points_between_setting_from_the_contour_file(moving_square, tmp_path):
+    # The square's four corners only, with points every 4 px between them for the tracking: four come back.
+    corners = SQUARE[[0, 2, 4, 6]]
+    shot = cf.ContourFile([cf.Contour("body", True, {"max_spacing": 4.0}, keys={0: corners})])
+    contours, out = tmp_path / "in.json", tmp_path / "out.json"
+    cf.save(shot, contours)
+    assert cli.main(["track", "--video", str(moving_square), "--contours", str(contours), "--out", str(out)]) == 0
+    body = cf.load(out).contour("body")
+    assert body.settings == {"max_spacing": 4.0} and sorted(body.tracked) == list(range(FRAMES))
+    for frame, tracked in body.tracked.items():
+        assert tracked.points.shape == (4, 2)
+        np.testing.assert_allclose(tracked.points, corners + [frame, 0.0], atol=1.0, err_msg=f"frame {frame}")
+    # The setting reached the tracker: without it the four corners are tracked otherwise.
+    cf.save(cf.ContourFile([cf.Contour("body", True, {}, keys={0: corners})]), contours)
+    assert cli.main(["track", "--video", str(moving_square), "--contours", str(contours), "--out", str(out)]) == 0
+    alone = cf.load(out).contour("body").tracked[FRAMES - 1].points
+    assert not np.array_equal(alone, body.tracked[FRAMES - 1].points)
+
+
 def test_track_backward_with_chosen_contour_and_video_from_the_file(moving_square, tmp_path):
     contours = _shot(tmp_path, video=os.path.relpath(moving_square, tmp_path))
     status = cli.main(["track", "--contours", str(contours), "--out", str(contours), "--contour", "body",
