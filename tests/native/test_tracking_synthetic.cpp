@@ -253,22 +253,38 @@ TEST(TrackingSynthetic, ADiscLeavingTheImageIsShownOnItsBorderAndComesBackWhole)
   }
 }
 
-TEST(TrackingSynthetic, SnakeSystemRowsEqualTheInverseTimesTheRightHandSide) {
-  // solve_row (four partial sums) against cv::Mat's product, for closed and open contours of sizes that do
-  // and do not divide by four.
+TEST(TrackingSynthetic, SnakeSystemSolvesAsTheDenseSystemDoes) {
+  // The banded factors against cv::solve of the dense matrix (internal_matrix + I/step, fixed ends' rows
+  // identity rows), and A times x against the dense product: closed and open contours, free and fixed ends,
+  // sizes where a small closed contour's neighbours coincide (3, 4) and large ones.
   cv::RNG rng(5);
-  for (const int n : {3, 7, 50, 201})
-    for (const bool closed : {true, false}) {
-      const cmocap::SnakeSystem system(n, closed, cmocap::SnakeSettings{});
-      cv::Mat rhs(n, 2, CV_64F);
-      rng.fill(rhs, cv::RNG::UNIFORM, -500.0, 500.0);
-      std::vector<double> x(static_cast<size_t>(n)), y(static_cast<size_t>(n));
-      for (int i = 0; i < n; ++i) x[i] = rhs.at<double>(i, 0), y[i] = rhs.at<double>(i, 1);
-      const cv::Mat expected = system.inverse * rhs;
-      for (int i = 0; i < n; ++i) {
-        const glm::dvec2 got = system.solve_row(i, x.data(), y.data());
-        EXPECT_NEAR(got.x, expected.at<double>(i, 0), 1e-9) << n << " points, row " << i;
-        EXPECT_NEAR(got.y, expected.at<double>(i, 1), 1e-9) << n << " points, row " << i;
+  for (const int n : {2, 3, 4, 5, 7, 8, 50, 201, 300})
+    for (const bool closed : {true, false})
+      for (const bool fixed : {false, true}) {
+        if (closed && (n < 3 || fixed)) continue;
+        cmocap::SnakeSettings settings;
+        settings.elasticity = 0.07, settings.stiffness = 0.3, settings.step = 0.8, settings.fixed_ends = fixed;
+        const cmocap::SnakeSystem system(n, closed, settings);
+        cv::Mat dense = cmocap::internal_matrix(n, closed, settings.elasticity, settings.stiffness);
+        cv::Mat rhs(n, 2, CV_64F);
+        rng.fill(rhs, cv::RNG::UNIFORM, -500.0, 500.0);
+        std::vector<double> x(static_cast<size_t>(n)), y(static_cast<size_t>(n)), ax, ay;
+        for (int i = 0; i < n; ++i) x[i] = rhs.at<double>(i, 0), y[i] = rhs.at<double>(i, 1);
+        system.internal_times(x, y, ax, ay);
+        const cv::Mat product = dense * rhs;
+        cv::Mat m = dense + cv::Mat::eye(n, n, CV_64F) / settings.step;
+        if (fixed)
+          for (int r : {0, n - 1}) m.row(r).setTo(0.0), m.at<double>(r, r) = 1.0;
+        cv::Mat expected;
+        ASSERT_TRUE(cv::solve(m, rhs, expected, cv::DECOMP_LU));
+        system.solve(x, y);
+        for (int i = 0; i < n; ++i) {
+          SCOPED_TRACE(std::to_string(n) + " points, " + (closed ? "closed" : fixed ? "fixed ends" : "open") + ", row " +
+                       std::to_string(i));
+          EXPECT_NEAR(ax[i], product.at<double>(i, 0), 1e-9);
+          EXPECT_NEAR(ay[i], product.at<double>(i, 1), 1e-9);
+          EXPECT_NEAR(x[i], expected.at<double>(i, 0), 1e-9);
+          EXPECT_NEAR(y[i], expected.at<double>(i, 1), 1e-9);
+        }
       }
-    }
 }

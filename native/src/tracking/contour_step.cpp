@@ -46,7 +46,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   run.whole_age = 0;
   run.shares = arc_shares(run.current, run.closed);
   const int n = static_cast<int>(points.size());
-  if (!run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
+  if (run.settings.snake && !run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
 }
 
 TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>* corners,

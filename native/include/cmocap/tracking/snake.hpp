@@ -2,6 +2,7 @@
 // The active contour (snake) of the paper, relaxed on one frame with a semi-implicit scheme.
 
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "cmocap/contours/contour.hpp"
 #include "cmocap/tracking/settings.hpp"
@@ -13,19 +14,41 @@ namespace cmocap {
 // E_int = elasticity * sum |x_{i+1} - x_i|^2 + stiffness * sum |x_{i-1} - 2 x_i + x_{i+1}|^2 = x^T A x.
 cv::Mat internal_matrix(int n, bool closed, double elasticity, double stiffness);
 
-// The semi-implicit system of one contour size and settings, (A + I/step) inverted once: a tracked contour
-// keeps its size and settings, so every frame reuses it.
-struct SnakeSystem {
+// One nonzero entry of a row of a sparse matrix.
+struct SnakeSystemEntry {
+  int column;
+  double value;
+};
+
+// The semi-implicit system of one contour size and settings, (A + I/step) x = b with the fixed ends' rows
+// replaced by identity rows, factorised once: a tracked contour keeps its size and settings, so every frame
+// reuses it. A couples each point to two neighbours either side (round the ends of a closed contour), so the
+// factors are banded, apart from the last two rows and columns where a closed contour wraps round: making the
+// system and each solve cost O(n), where a dense inverse costs O(n^3) and O(n^2) (2 000 points: 14 s).
+class SnakeSystem {
+ public:
   SnakeSystem() = default;
   SnakeSystem(int n, bool closed, const SnakeSettings& settings);
   bool fits(int n, bool closed) const { return n_ == n && closed_ == closed; }
-  cv::Mat internal;  // A
-  cv::Mat inverse;   // (A + I/step)^-1, with the fixed ends' rows replaced by identity rows
-  // Point i of inverse * (x, y): the next positions from the right-hand sides' two columns (n values each).
-  glm::dvec2 solve_row(int i, const double* x, const double* y) const;
+  // A times the columns x and y (n values each).
+  void internal_times(const std::vector<double>& x, const std::vector<double>& y, std::vector<double>& ax,
+                      std::vector<double>& ay) const;
+  // Solves the system for the right-hand sides x and y (n values each) in place.
+  void solve(std::vector<double>& x, std::vector<double>& y) const;
+
  private:
-  int n_ = 0;
+  static constexpr int kBand = 2;  // neighbours either side
+  int n_ = 0, m_ = 0;  // m_ = n - 2: the banded block's size
   bool closed_ = false;
+  // A's nonzero entries, row by row (at most 2 kBand + 1 per row; fewer where a small closed contour's
+  // neighbours coincide).
+  std::vector<std::vector<SnakeSystemEntry>> internal_;
+  // The system M = [[P, Q], [R, S]] with P (m x m) banded: P's LU factors in its bands (unit lower part below
+  // the diagonal), Z = P^-1 Q (m x 2), R (2 x m) and the inverse of S - R Z (2 x 2).
+  std::vector<double> lu_, z_, r_;
+  double schur_inverse_[4] = {0.0, 0.0, 0.0, 0.0};
+  void solve_banded(std::vector<double>& v) const;  // v (m values) = P^-1 v
+  void solve_one(std::vector<double>& v) const;     // v (n values) = M^-1 v
 };
 
 // Relaxes `points` on the 8-bit greyscale frame `grey` under internal, external (edge strength or its
