@@ -232,7 +232,7 @@ def main():
     for size in ((854, 480), (1920, 1080), (3840, 2160)):
         fr, ol = source_frames(8, size)
         prov = cmocap.InMemoryFrames(fr)
-        for pts in (25, 50, 100, 200):
+        for pts in (25, 50, 100, 200, 1000):
             start = contours(ol, 1, pts)
             tf = track_seconds_per_frame(prov, start, fast, 8)
             td = track_seconds_per_frame(prov, start, default, 8)

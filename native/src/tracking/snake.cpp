@@ -42,16 +42,16 @@ cv::Mat internal_matrix(int n, bool closed, double elasticity, double stiffness)
 
 namespace {
 
-// Adds coefficient * D^T D of the difference operator of the given order (1 or 2; circular when closed) to
+// Adds D^T D of the difference operator of the given order (1 or 2; circular when closed) to
 // `add(row, column, value)`, one operator row at a time.
 template <typename Add>
-void add_difference_gram(int n, bool closed, int order, double coefficient, const Add& add) {
+void add_difference_gram(int n, bool closed, int order, const Add& add) {
   static const double first[] = {-1.0, 1.0}, second[] = {1.0, -2.0, 1.0};
   const double* c = order == 1 ? first : second;
   const int rows = closed ? n : n - order;
   for (int r = 0; r < rows; ++r)
     for (int a = 0; a <= order; ++a)
-      for (int b = 0; b <= order; ++b) add((r + a) % n, (r + b) % n, coefficient * (c[a] * c[b]));
+      for (int b = 0; b <= order; ++b) add((r + a) % n, (r + b) % n, c[a] * c[b]);
 }
 
 // Adds to rows[i]'s entry in column j (made if it is not there yet).
@@ -69,8 +69,8 @@ SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s) : n_(n), m_
   // A = elasticity D1^T D1 + stiffness D2^T D2: the operators' integer entries first, then scaled and summed
   // in that order (the values internal_matrix's products give).
   std::vector<std::vector<SnakeSystemEntry>> elastic(static_cast<size_t>(n)), stiff(static_cast<size_t>(n));
-  if (s.elasticity > 0.0) add_difference_gram(n, closed, 1, 1.0, adder(elastic));
-  if (s.stiffness > 0.0) add_difference_gram(n, closed, 2, 1.0, adder(stiff));
+  if (s.elasticity > 0.0) add_difference_gram(n, closed, 1, adder(elastic));
+  if (s.stiffness > 0.0) add_difference_gram(n, closed, 2, adder(stiff));
   internal_.assign(static_cast<size_t>(n), {});
   for (int i = 0; i < n; ++i) {
     for (const SnakeSystemEntry& e : elastic[static_cast<size_t>(i)]) adder(internal_)(i, e.column, s.elasticity * e.value);
@@ -87,10 +87,10 @@ SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s) : n_(n), m_
       if (e.column == j) v += e.value;
     return v;
   };
-  const auto band = [&](int i, int j) -> double& { return lu_[static_cast<size_t>(i) * 5 + static_cast<size_t>(j - i + kBand)]; };
+  const auto band = [&](int i, int j) -> double& { return lu_[static_cast<size_t>(i) * kWidth + static_cast<size_t>(j - i + kBand)]; };
   // P's LU factors without pivoting (A + I/step is symmetric positive definite; an identity row needs none):
   // banded matrices keep their band.
-  lu_.assign(static_cast<size_t>(m_) * 5, 0.0);
+  lu_.assign(static_cast<size_t>(m_) * kWidth, 0.0);
   for (int i = 0; i < m_; ++i)
     for (int j = std::max(0, i - kBand); j <= std::min(m_ - 1, i + kBand); ++j) band(i, j) = entry(i, j);
   for (int c = 0; c < m_; ++c)
@@ -123,7 +123,7 @@ SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s) : n_(n), m_
 }
 
 void SnakeSystem::solve_banded(std::vector<double>& v) const {
-  const auto band = [&](int i, int j) { return lu_[static_cast<size_t>(i) * 5 + static_cast<size_t>(j - i + kBand)]; };
+  const auto band = [&](int i, int j) { return lu_[static_cast<size_t>(i) * kWidth + static_cast<size_t>(j - i + kBand)]; };
   for (int r = 0; r < m_; ++r)
     for (int c = std::max(0, r - kBand); c < r; ++c) v[static_cast<size_t>(r)] -= band(r, c) * v[static_cast<size_t>(c)];
   for (int r = m_ - 1; r >= 0; --r) {

@@ -12,9 +12,10 @@ namespace cmocap {
 
 // The internal-energy matrix A (N x N, CV_64F) of elasticity and stiffness for an open or closed contour:
 // E_int = elasticity * sum |x_{i+1} - x_i|^2 + stiffness * sum |x_{i-1} - 2 x_i + x_{i+1}|^2 = x^T A x.
+// Dense, O(n^2) memory: the reference SnakeSystem's banded form is checked against.
 cv::Mat internal_matrix(int n, bool closed, double elasticity, double stiffness);
 
-// One nonzero entry of a row of a sparse matrix.
+// One nonzero entry in a row of the snake's internal matrix.
 struct SnakeSystemEntry {
   int column;
   double value;
@@ -24,7 +25,8 @@ struct SnakeSystemEntry {
 // replaced by identity rows, factorised once: a tracked contour keeps its size and settings, so every frame
 // reuses it. A couples each point to two neighbours either side (round the ends of a closed contour), so the
 // factors are banded, apart from the last two rows and columns where a closed contour wraps round: making the
-// system and each solve cost O(n), where a dense inverse costs O(n^3) and O(n^2) (2 000 points: 14 s).
+// system and each solve cost O(n), where a dense inverse costs O(n^3) and O(n^2) (a 2 000-point contour
+// took 13 s to start).
 class SnakeSystem {
  public:
   SnakeSystem() = default;
@@ -37,7 +39,8 @@ class SnakeSystem {
   void solve(std::vector<double>& x, std::vector<double>& y) const;
 
  private:
-  static constexpr int kBand = 2;  // neighbours either side
+  static constexpr int kBand = 2;              // neighbours either side
+  static constexpr int kWidth = 2 * kBand + 1;  // a band row's entries
   int n_ = 0, m_ = 0;  // m_ = n - 2: the banded block's size
   bool closed_ = false;
   // A's nonzero entries, row by row (at most 2 kBand + 1 per row; fewer where a small closed contour's
