@@ -51,7 +51,7 @@ struct TrackSettings {
   // The farthest apart two neighbouring points are tracked, px (0: no limit): where a contour's own points
   // are farther apart, points are added between them for the tracking (the same for its keys) and its own
   // are returned. A contour drawn with a few points then follows the boundary between them too; 8 measured
-  // best on DAVIS with 50 points, at 2.3 times the cost (docs/benchmarks.md, "Contours with few points").
+  // best on DAVIS with 50 points, at 2.1 times the cost (docs/benchmarks.md, "Contours with few points").
   double max_spacing = 0.0;
   // Predict motion from pyramidal Lucas-Kanade on corners inside a closed contour (near an open one),
   // forward-backward checked, fitted with a robust homography (RHO; similarity when few corners) plus a
