@@ -222,8 +222,7 @@ void FrameTracker::set_points(size_t i, const Points& points) {
   if (points.size() != sub.given_size())
     throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
                           std::to_string(sub.given_size()));
-  validate_contour(points, sub.closed, "contour");
-  sweep_->restart(i, sub.apply(points));
+  sweep_->restart(i, sub.apply(points));  // (which validates them: NaN stays NaN between them)
 }
 
 Points FrameTracker::points(size_t i) const {

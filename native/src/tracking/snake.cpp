@@ -106,7 +106,7 @@ SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s) : n_(n), m_
   for (int c = 0; c < 2; ++c) {
     std::vector<double> column(static_cast<size_t>(m_));
     for (int i = 0; i < m_; ++i) column[static_cast<size_t>(i)] = entry(i, m_ + c);
-    solve_banded(column);
+    solve_banded(column.data());
     for (int i = 0; i < m_; ++i) z_[static_cast<size_t>(i) * 2 + c] = column[static_cast<size_t>(i)];
   }
   for (int r = 0; r < 2; ++r)
@@ -122,28 +122,27 @@ SnakeSystem::SnakeSystem(int n, bool closed, const SnakeSettings& s) : n_(n), m_
   schur_inverse_[2] = -schur[2] / det, schur_inverse_[3] = schur[0] / det;
 }
 
-void SnakeSystem::solve_banded(std::vector<double>& v) const {
+void SnakeSystem::solve_banded(double* v) const {
   const auto band = [&](int i, int j) { return lu_[static_cast<size_t>(i) * kWidth + static_cast<size_t>(j - i + kBand)]; };
   for (int r = 0; r < m_; ++r)
-    for (int c = std::max(0, r - kBand); c < r; ++c) v[static_cast<size_t>(r)] -= band(r, c) * v[static_cast<size_t>(c)];
+    for (int c = std::max(0, r - kBand); c < r; ++c) v[r] -= band(r, c) * v[c];
   for (int r = m_ - 1; r >= 0; --r) {
-    for (int j = r + 1; j <= std::min(m_ - 1, r + kBand); ++j) v[static_cast<size_t>(r)] -= band(r, j) * v[static_cast<size_t>(j)];
-    v[static_cast<size_t>(r)] /= band(r, r);
+    for (int j = r + 1; j <= std::min(m_ - 1, r + kBand); ++j) v[r] -= band(r, j) * v[j];
+    v[r] /= band(r, r);
   }
 }
 
 void SnakeSystem::solve_one(std::vector<double>& v) const {
-  // [P Q; R S] [x1; x2] = [b1; b2]: y = P^-1 b1, x2 = (S - R Z)^-1 (b2 - R y), x1 = y - Z x2.
-  std::vector<double> y(v.begin(), v.begin() + m_);
+  // [P Q; R S] [x1; x2] = [b1; b2]: y = P^-1 b1 (in place of b1), x2 = (S - R Z)^-1 (b2 - R y), x1 = y - Z x2.
+  double* y = v.data();
   solve_banded(y);
   double t[2];
   for (int r = 0; r < 2; ++r) {
     t[r] = v[static_cast<size_t>(m_ + r)];
-    for (int j = 0; j < m_; ++j) t[r] -= r_[static_cast<size_t>(r) * m_ + j] * y[static_cast<size_t>(j)];
+    for (int j = 0; j < m_; ++j) t[r] -= r_[static_cast<size_t>(r) * m_ + j] * y[j];
   }
   const double x2[2] = {schur_inverse_[0] * t[0] + schur_inverse_[1] * t[1], schur_inverse_[2] * t[0] + schur_inverse_[3] * t[1]};
-  for (int i = 0; i < m_; ++i)
-    v[static_cast<size_t>(i)] = y[static_cast<size_t>(i)] - z_[static_cast<size_t>(i) * 2] * x2[0] - z_[static_cast<size_t>(i) * 2 + 1] * x2[1];
+  for (int i = 0; i < m_; ++i) y[i] = y[i] - z_[static_cast<size_t>(i) * 2] * x2[0] - z_[static_cast<size_t>(i) * 2 + 1] * x2[1];
   v[static_cast<size_t>(m_)] = x2[0];
   v[static_cast<size_t>(m_ + 1)] = x2[1];
 }

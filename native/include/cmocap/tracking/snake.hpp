@@ -50,7 +50,7 @@ class SnakeSystem {
   // the diagonal), Z = P^-1 Q (m x 2), R (2 x m) and the inverse of S - R Z (2 x 2).
   std::vector<double> lu_, z_, r_;
   double schur_inverse_[4] = {0.0, 0.0, 0.0, 0.0};
-  void solve_banded(std::vector<double>& v) const;  // v (m values) = P^-1 v
+  void solve_banded(double* v) const;               // v (m values) = P^-1 v
   void solve_one(std::vector<double>& v) const;     // v (n values) = M^-1 v
 };
 
