@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3|pingpong] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast|pan]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast|pan|enter|closeup]
         [--occluder-width SHARE] [--saturation SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
@@ -36,7 +36,10 @@ faded colours, between the clip as it is and `grey`); `cast` drifts the white ba
 (blue scaled from 1 at the first frame to 0.8 at the last, red from 1 to 1.2: auto white balance); `pan`
 moves every frame left by 0.35 of the image width times sin(pi t) over the clip (t from 0 to 1; the right
 border repeated), a camera panning ahead of the animal so that up to about a third of it leaves the frame at
-the left and comes back. Frames are rewritten as JPEG (quality 95).
+the left and comes back; `enter` cuts away the left 29 % of every frame, so that the horse comes into the
+frame across its left edge (at frame 0 its front third is in; by about frame 35 all of it), and `closeup`
+magnifies the middle half of every frame 2x (the subject cut by the frame's edges through most of the clip).
+Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
 outline: K points evenly along the outline, each moved along its normal by a random amount within +-PX px
@@ -77,7 +80,7 @@ def overrides_only(doc):
 
 VARIANTS = ["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"]
 PERTURBATIONS = ["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
-                 "roll", "zoomin", "desaturate", "cast", "pan"]
+                 "roll", "zoomin", "desaturate", "cast", "pan", "enter", "closeup"]
 
 
 def variant_sequence(seq_dir, variant, workdir):
@@ -169,6 +172,18 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
             box = (slice(int(0.15 * h), int(0.85 * h)), slice(int(0.15 * w), int(0.85 * w)))
             image = cv2.resize(image[box], (w, h), interpolation=cv2.INTER_CUBIC)
             mask = cv2.resize(mask[box], (w, h), interpolation=cv2.INTER_NEAREST)
+        elif kind == "closeup":
+            # The middle half of the frame magnified back to the frame's size: the subject 2x larger, cut by the
+            # frame's edges through most of the clip.
+            h, w = mask.shape
+            box = (slice(h // 4, h - h // 4), slice(w // 4, w - w // 4))
+            image = cv2.resize(image[box], (w, h), interpolation=cv2.INTER_CUBIC)
+            mask = cv2.resize(mask[box], (w, h), interpolation=cv2.INTER_NEAREST)
+        elif kind == "enter":
+            # The frame's left 29 % cut away: at frame 0 the front third of the horse is in the frame, and it
+            # comes in across the left edge until about frame 35.
+            cut = int(0.29 * mask.shape[1])
+            image, mask = image[:, cut:].copy(), mask[:, cut:].copy()
         elif kind == "shrink":
             # The frame scaled to 60 % about its centre, the rest filled by repeating its border pixels: the
             # subject 0.6x smaller in pixels, its motion too (the horse never touches the border).

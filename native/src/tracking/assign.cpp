@@ -48,10 +48,15 @@ struct Chain {
     delta_max = hi + (width - 1);
     const long span = delta_max - delta_min + 1;
     chords.assign(static_cast<size_t>(m * std::max(0L, span)), 0.0);
-    for (long j = 0; j < m; ++j)
-      for (long d = delta_min; d <= delta_max; ++d)
-        chords[static_cast<size_t>(j * span + d - delta_min)] =
-            glm::distance(boundary[static_cast<size_t>(((j - d) % m + m) % m)], boundary[static_cast<size_t>(j)]);
+    for (long j = 0; j < m; ++j) {
+      // Sample j - d wrapped into [0, m), stepped back one per delta (no division per chord).
+      long from = ((j - delta_min) % m + m) % m;
+      double* row = &chords[static_cast<size_t>(j * span)];
+      for (long d = 0; d < span; ++d) {
+        row[d] = glm::distance(boundary[static_cast<size_t>(from)], boundary[static_cast<size_t>(j)]);
+        from = from == 0 ? m - 1 : from - 1;
+      }
+    }
   }
 
   // The measured chord ending at sample j over `delta` samples (delta_min <= delta <= delta_max); the ones

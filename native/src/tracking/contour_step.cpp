@@ -21,6 +21,47 @@ namespace {
 // balance").
 constexpr double kGainTolerance = 0.025;
 
+// A point within this many px of the image's edge (and not beyond it) lies where the frame cuts the object off.
+constexpr double kOnEdge = 1.0;
+// An edge point's pixels: those within this many px of it. The object still crosses the edge there while most
+// of them are not clearly the surroundings' colours (a log ratio below this, nats: the growth's threshold the
+// other way round).
+constexpr int kEdgeReach = 2;
+constexpr float kNotSurroundings = 1.0f;
+
+// Whether the object may still cross the frame's edge at `p`, a place on it: most of the frame's pixels near
+// it are not clearly the surroundings' by `colours`.
+bool object_at_edge(const cv::Mat& bgr, glm::dvec2 p, const LogRatioTable& colours) {
+  const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, bgr.cols - 1);
+  const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, bgr.rows - 1);
+  const cv::Rect near = cv::Rect(x - kEdgeReach, y - kEdgeReach, 2 * kEdgeReach + 1, 2 * kEdgeReach + 1) &
+                        cv::Rect(0, 0, bgr.cols, bgr.rows);
+  int object = 0;
+  for (int v = near.y; v < near.y + near.height; ++v)
+    for (int u = near.x; u < near.x + near.width; ++u) object += colours.at(bgr.at<cv::Vec3b>(v, u)) < kNotSurroundings;
+  return 2 * object > near.area();
+}
+
+// A contour point on the image's edge (in `before`, at the step's start) is where the frame cuts the object
+// off, not a place on its outline: the object's motion would carry it into the frame, away from the parts
+// coming in across the edge. While the frame's pixels there are not clearly the surroundings', its predicted
+// place in `guess` stays on that edge (moving along it with the object), and the refinement takes it from
+// there. Points that the motion takes out of the frame keep their place (the object leaving it).
+void keep_on_edge(Points& guess, const Points& before, const cv::Mat& bgr, const LogRatioTable& colours) {
+  if (colours.empty() || guess.size() != before.size()) return;
+  const double right = bgr.cols - 1.0, bottom = bgr.rows - 1.0;
+  for (size_t i = 0; i < guess.size(); ++i) {
+    const glm::dvec2 b = before[i];
+    if (b.x < -0.5 || b.y < -0.5 || b.x > right + 0.5 || b.y > bottom + 0.5) continue;
+    glm::dvec2 kept = guess[i];
+    if (b.x < kOnEdge) kept.x = std::min(kept.x, 0.0);
+    if (b.x > right - kOnEdge) kept.x = std::max(kept.x, right);
+    if (b.y < kOnEdge) kept.y = std::min(kept.y, 0.0);
+    if (b.y > bottom - kOnEdge) kept.y = std::max(kept.y, bottom);
+    if (kept != guess[i] && object_at_edge(bgr, kept, colours)) guess[i] = kept;
+  }
+}
+
 }  // namespace
 
 bool follows_brightness(bool closed, const TrackSettings& s) { return closed && s.segment && s.follow_brightness; }
@@ -84,10 +125,11 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     // The brightness since the key, followed from frame to frame (kept within a factor of 4).
     if (follows_brightness(closed, s)) run.gain = (run.gain * to.gain_from(from)).clamped(0.25, 4.0);
     const Gains gain = run.gain.farthest_from_one() > kGainTolerance ? run.gain : Gains();
+    if (gain != Gains()) adjusted = run.model.object_ratio, adjusted.set_gain(gain), object_ratio = &adjusted;
+    if (!given) keep_on_edge(guess, at_from, to.bgr(), *object_ratio);  // where the frame cuts the object off
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;
-    if (gain != Gains()) adjusted = run.model.object_ratio, adjusted.set_gain(gain), object_ratio = &adjusted;
     if (r.ok && s.grow_every_frame) guess = grow_region(to.bgr(), guess, *object_ratio, s).points;
     if (r.ok && s.reacquire_ratio > 0.0 && run.whole.size() == guess.size()) {
       // Occluders: a region much smaller than the remembered one lost parts behind something in front. The
