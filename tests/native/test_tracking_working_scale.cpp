@@ -50,6 +50,22 @@ TEST(WorkingScale, SizesFactorsAndPixelCentres) {
   for (size_t i = 0; i < p.size(); ++i) EXPECT_LT(glm::distance(back[i], p[i]), 1e-9);
 }
 
+TEST(WorkingScale, SmallClipsAreScaledUpToTheMinimumWorkingSize) {
+  // Shorter than the minimum: scaled up to it (the longer side), never past the working size.
+  const cmocap::WorkingScale small = cmocap::working_scale({214, 120}, 960, 854);
+  EXPECT_EQ(small.size, cv::Size(854, 479));
+  EXPECT_DOUBLE_EQ(small.sx, 854.0 / 214.0);
+  EXPECT_DOUBLE_EQ(small.sy, 479.0 / 120.0);
+  EXPECT_EQ(small.to_working({0.0, 0.0}), glm::dvec2(0.5 * 854.0 / 214.0 - 0.5, 0.5 * 479.0 / 120.0 - 0.5));
+  EXPECT_EQ(cmocap::working_scale({160, 120}, 960, 640).size, cv::Size(640, 480));
+  EXPECT_EQ(cmocap::working_scale({300, 200}, 500, 854).size, cv::Size(500, 333));
+  EXPECT_EQ(cmocap::working_scale({120, 300}, 0, 600).size, cv::Size(240, 600));  // portrait; no working size
+  // At or above the minimum, or without one: as before.
+  EXPECT_TRUE(cmocap::working_scale({854, 480}, 960, 854).identity());
+  EXPECT_TRUE(cmocap::working_scale({214, 120}, 960, 0).identity());
+  EXPECT_EQ(cmocap::working_scale({1920, 1080}, 960, 854).size, cv::Size(960, 540));
+}
+
 TEST(WorkingScale, AScaledFrameShowsASquareWhereTheConversionPutsIt) {
   cv::Mat frame(400, 600, CV_8UC3, cv::Scalar(20, 20, 20));
   frame(cv::Rect(301, 121, 40, 60)).setTo(cv::Scalar(250, 250, 250));  // centre (320.5, 150.5) in clip px

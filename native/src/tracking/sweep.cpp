@@ -76,7 +76,7 @@ Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
     frame_ = dir_ > 0 ? std::min(frame_, leg.first) : std::max(frame_, leg.first);
     end_ = dir_ > 0 ? std::max(end_, leg.last) : std::min(end_, leg.last);
     runs_.emplace_back(leg.closed, leg.settings);
-    scale_.push_back(working_scale(clip_size_, leg.settings.working_size));
+    scale_.push_back(working_scale(clip_size_, leg.settings.working_size, leg.settings.min_working_size));
     shared_.try_emplace(scale_.back(), frames, scale_.back());
   }
   corners_.resize(legs_.size());

@@ -33,7 +33,7 @@ TrackedFrame in_clip(const WorkingScale& scale, TrackedFrame working, cv::Size c
 
 Subdivision tracking_subdivision(const std::vector<const Points*>& versions, bool closed, const TrackSettings& settings,
                                  cv::Size clip) {
-  const WorkingScale scale = working_scale(clip, settings.working_size);
+  const WorkingScale scale = working_scale(clip, settings.working_size, settings.min_working_size);
   std::vector<Points> working;
   for (const Points* v : versions) working.push_back(scale.to_working(*v));
   std::vector<const Points*> in_working;
@@ -63,7 +63,7 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
   std::vector<const Points*> versions{&at_from};
   if (!before.empty()) versions.push_back(&before);
   const Subdivision sub = tracking_subdivision(versions, closed, settings, frames.frame_size());
-  const WorkingScale scale = working_scale(frames.frame_size(), settings.working_size);
+  const WorkingScale scale = working_scale(frames.frame_size(), settings.working_size, settings.min_working_size);
   SharedFrames shared(frames, scale);
   SharedFrame& a = shared.get(from);
   SharedFrame& b = shared.get(to, from);

@@ -1,7 +1,8 @@
 #pragma once
 // The resolution the tracker works at. Frames larger than a contour's working size are scaled down to it
-// (the longer side), so that its pixel settings (search ranges, LK window, colour bands) mean the same share
-// of the subject whatever the clip's resolution, and the per-pixel work stays bounded. Points are converted
+// (the longer side), and frames smaller than its minimum working size scaled up to that, so that its pixel
+// settings (search ranges, LK window, colour bands) mean the same share of the subject whatever the clip's
+// resolution, and the per-pixel work stays bounded. Points are converted
 // between the clip's and the working image's pixels, pixel centres kept aligned ((0,0) = the centre of the
 // top-left pixel in both).
 
@@ -25,8 +26,9 @@ struct WorkingScale {
   }
 };
 
-// The scale for frames of `clip` size and a working size (px, the longer side; 0 or at least the clip's:
-// the clip's own pixels).
-WorkingScale working_scale(cv::Size clip, int working_size);
+// The scale for frames of `clip` size, a working size (px, the longer side; 0 or at least the clip's: the
+// clip's own pixels) and a minimum working size (px: a clip whose longer side is shorter is scaled up to it,
+// or to the working size if that is smaller; 0: never scaled up).
+WorkingScale working_scale(cv::Size clip, int working_size, int min_working_size = 0);
 
 }  // namespace cmocap
