@@ -33,7 +33,8 @@ void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& sca
     grey_ = frames.grey(index);
   } else {
     // Area averaging down (every clip pixel counts), bilinear up (area would repeat pixels, as nearest does).
-    cv::resize(frames.frame(index), scaled_bgr_, scale.size, 0.0, 0.0, scale.sx < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    const int interpolation = scale.sx < 1.0 ? cv::INTER_AREA : cv::INTER_LINEAR;
+    cv::resize(frames.frame(index), scaled_bgr_, scale.size, 0.0, 0.0, interpolation);
     cv::cvtColor(scaled_bgr_, scaled_grey_, cv::COLOR_BGR2GRAY);
     bgr_ = scaled_bgr_;
     grey_ = scaled_grey_;

@@ -22,9 +22,12 @@ Points WorkingScale::to_clip(const Points& points) const {
 WorkingScale working_scale(cv::Size clip, int working_size, int min_working_size) {
   WorkingScale s{clip, 1.0, 1.0};
   const int longer = std::max(clip.width, clip.height);
+  // Down to the working size, or up to the minimum (never past the working size).
   int target = longer;
-  if (working_size > 0 && longer > working_size) target = working_size;
-  if (min_working_size > 0 && longer < min_working_size) target = working_size > 0 ? std::min(min_working_size, working_size) : min_working_size;
+  if (working_size > 0 && longer > working_size)
+    target = working_size;
+  else if (min_working_size > 0 && longer < min_working_size)
+    target = working_size > 0 ? std::min(min_working_size, working_size) : min_working_size;
   if (target == longer || longer <= 0) return s;
   const double factor = static_cast<double>(target) / longer;
   s.size = cv::Size(std::max(1, static_cast<int>(std::lround(clip.width * factor))),

@@ -2,9 +2,8 @@
 // The resolution the tracker works at. Frames larger than a contour's working size are scaled down to it
 // (the longer side), and frames smaller than its minimum working size scaled up to that, so that its pixel
 // settings (search ranges, LK window, colour bands) mean the same share of the subject whatever the clip's
-// resolution, and the per-pixel work stays bounded. Points are converted
-// between the clip's and the working image's pixels, pixel centres kept aligned ((0,0) = the centre of the
-// top-left pixel in both).
+// resolution, and the per-pixel work stays bounded. Points are converted between the clip's and the working
+// image's pixels, pixel centres kept aligned ((0,0) = the centre of the top-left pixel in both).
 
 #include <glm/vec2.hpp>
 #include <opencv2/core/types.hpp>
