@@ -21,7 +21,8 @@ def main():
     ap.add_argument("--sequence", default=str(bench.SHARED / "data" / "davis" / "horsejump-high"))
     ap.add_argument("--keys", type=int, default=10, help="key every K frames (0: unassisted)")
     ap.add_argument("--variant", choices=bench.VARIANTS)
-    ap.add_argument("--perturb", choices=bench.PERTURBATIONS, help="as bench_tracking_davis.py --perturb (after --variant)")
+    ap.add_argument("--size", help="WxH: the frames resampled first, as bench_tracking_davis.py --size (after --variant)")
+    ap.add_argument("--perturb", choices=bench.PERTURBATIONS, help="as bench_tracking_davis.py --perturb (after --size)")
     ap.add_argument("--occluder-width", type=float, default=0.05, help="--perturb occlude: the post's share of the width")
     ap.add_argument("--worst", type=int, default=4, help="draw the N worst frames")
     ap.add_argument("--frames", help="comma-separated frames to draw instead")
@@ -36,6 +37,9 @@ def main():
     if args.variant:
         workdir = tempfile.TemporaryDirectory()
         args.sequence = bench.variant_sequence(args.sequence, args.variant, workdir.name)
+    if args.size:
+        size_dir = tempfile.TemporaryDirectory()
+        args.sequence = bench.resized_sequence(args.sequence, tuple(int(v) for v in args.size.split("x")), size_dir.name)
     if args.perturb:
         perturb_dir = tempfile.TemporaryDirectory()
         args.sequence = bench.perturbed_sequence(args.sequence, args.perturb, perturb_dir.name,
