@@ -28,12 +28,9 @@ double to_visible_outline(glm::dvec2 p, glm::dvec2 c, double r) {
 // left edge of an image of `size`, from the outline of what is in at frame 0, and checks every frame's points
 // against the outline of what is in then; at the end the contour holds the whole disc.
 void expect_tracked_as_it_comes_in(cv::Size size, double r, double x0, double speed) {
-  const cv::Mat background = tracking_scenes::texture(size, {170, 160, 60}, 40.0, 1);
-  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 2);
   const double y = 0.5 * size.height;
   const auto centre = [&](int t) { return glm::dvec2(x0 + speed * t, y); };
-  std::vector<cv::Mat> frames;
-  for (int t = 0; t <= 10; ++t) frames.push_back(tracking_scenes::paint_moved_disc(background, skin, centre(0), centre(t), r));
+  const std::vector<cv::Mat> frames = tracking_scenes::moving_disc_frames(size, r, centre, 11);
   Points start = tracking_scenes::circle(centre(0), r, 80);
   for (auto& p : start) p.x = std::max(p.x, 0.0);
   start = cmocap::resample_by_arc_length(start, true, 60);
@@ -74,14 +71,9 @@ TEST(TrackingFrameEdge, ADiscComingInSlowlyIsLetGoOfByTheEdgeOnceItIsIn) {
 TEST(TrackingFrameEdge, ADiscLeavingAcrossTheEdgeIsNotHeldBack) {
   // The other way round: the whole disc moves out across the left edge until a third of it is out. The points
   // on the arc that leaves go out with it (they are flagged and shown on the edge), the others stay on the arc.
-  const cv::Size size(160, 120);
-  const cv::Mat background = tracking_scenes::texture(size, {170, 160, 60}, 40.0, 1);
-  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 2);
   const double radius = 30.0;
   const auto centre = [](int t) { return glm::dvec2(70.0 - 6.0 * t, 60.0); };
-  std::vector<cv::Mat> frames;
-  for (int t = 0; t <= 10; ++t) frames.push_back(tracking_scenes::paint_moved_disc(background, skin, centre(0), centre(t), radius));
-  cmocap::InMemoryFrames provider(frames);
+  cmocap::InMemoryFrames provider(tracking_scenes::moving_disc_frames(cv::Size(160, 120), radius, centre, 11));
   const auto tracked = cmocap::track_range(provider, 0, 10, tracking_scenes::circle(centre(0), radius, 60), {}, true, {});
   ASSERT_EQ(tracked.size(), 11u);
   for (const auto& f : tracked) {

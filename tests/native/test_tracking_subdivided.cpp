@@ -20,12 +20,7 @@ glm::dvec2 centre(int t) { return {110.0 + 1.5 * t, 100.0 + 0.75 * t}; }
 
 // A textured disc translating over a textured background.
 std::vector<cv::Mat> disc_frames(int count) {
-  const cv::Size size(260, 220);
-  const cv::Mat background = tracking_scenes::texture(size, {170, 160, 60}, 40.0, 1);
-  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 2);
-  std::vector<cv::Mat> frames;
-  for (int t = 0; t < count; ++t) frames.push_back(tracking_scenes::paint_moved_disc(background, skin, centre(0), centre(t), kRadius));
-  return frames;
+  return tracking_scenes::moving_disc_frames(cv::Size(260, 220), kRadius, centre, count);
 }
 
 double worst_off_the_circle(const cmocap::TrackedFrame& f) {

@@ -207,14 +207,9 @@ TEST(TrackingSynthetic, ADiscLeavingTheImageIsShownOnItsBorderAndComesBackWhole)
   // A textured disc moves left until a quarter of its width is out of the frame, then back. The points that
   // left the image are flagged and returned on its border (x = 0); the tracking goes on from where the
   // motion took them, so that the disc is whole again once it is back in.
-  const cv::Size size(160, 120);
-  const cv::Mat background = tracking_scenes::texture(size, {170, 160, 60}, 40.0, 1);
-  const cv::Mat skin = tracking_scenes::texture(size, {40, 70, 190}, 60.0, 2);
   const double radius = 30.0;
   const auto centre = [](int t) { return glm::dvec2(t <= 5 ? 45.0 - 6.0 * t : 15.0 + 6.0 * (t - 5), 60.0); };
-  std::vector<cv::Mat> frames;
-  for (int t = 0; t <= 10; ++t) frames.push_back(tracking_scenes::paint_moved_disc(background, skin, centre(0), centre(t), radius));
-  cmocap::InMemoryFrames provider(frames);
+  cmocap::InMemoryFrames provider(tracking_scenes::moving_disc_frames(cv::Size(160, 120), radius, centre, 11));
   const auto tracked = cmocap::track_range(provider, 0, 10, tracking_scenes::circle(centre(0), radius, 40), {}, true, {});
   ASSERT_EQ(tracked.size(), 11u);
   for (const auto& f : tracked) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -56,6 +57,17 @@ inline cv::Mat paint_moved_disc(const cv::Mat& background, const cv::Mat& skin, 
   const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, to.x - from.x, 0, 1, to.y - from.y);
   cv::warpAffine(skin, moved, shift, skin.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
   return paint_disc(background, moved, to.x, to.y, radius);
+}
+
+// `count` frames of `size` of a blue textured disc of `radius` px centred at centre(t) in frame t, over a
+// yellowish textured background, the disc's texture moving with it.
+template <typename Centre>
+std::vector<cv::Mat> moving_disc_frames(cv::Size size, double radius, const Centre& centre, int count) {
+  const cv::Mat background = texture(size, {170, 160, 60}, 40.0, 1);
+  const cv::Mat skin = texture(size, {40, 70, 190}, 60.0, 2);
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t < count; ++t) frames.push_back(paint_moved_disc(background, skin, centre(0), centre(t), radius));
+  return frames;
 }
 
 }  // namespace tracking_scenes
