@@ -195,6 +195,11 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def_readwrite("max_corners", &TrackSettings::max_corners, "Corners tracked per contour. Default 200.")
       .def_readwrite("fb_threshold", &TrackSettings::fb_threshold,
                      "Forward-backward error above which a corner is dropped, px. Default 1.0.")
+      .def_readwrite("coarse_match_below", &TrackSettings::coarse_match_below,
+                     "Share of the corners checking back below which LK is run again from a coarse match of the "
+                     "contour's inside (fast motion). Default 0.3.")
+      .def_readwrite("coarse_match_reach", &TrackSettings::coarse_match_reach,
+                     "How far that match looks each way, px (0: never). Default 128.")
       .def_readwrite("ransac_threshold", &TrackSettings::ransac_threshold, "RANSAC inlier distance, px. Default 2.0.")
       .def_readwrite("feature_band", &TrackSettings::feature_band,
                      "Open contours: corners are taken this far from the polyline, px. Default 15.")

@@ -5,12 +5,12 @@ Runs cmocap.track_contour and the protocol's reference baselines (copy, pyramida
 unassisted and assisted (key every 10 frames), prints a table and writes the per-frame F curve as a PNG.
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
-        [--variant reversed|every2|reversed-every2|every3|reversed-every3|pingpong] [--size WxH]
+        [--variant reversed|every2|reversed-every2|every3|reversed-every3|every4|every5|pingpong] [--size WxH]
         [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast|pan|enter|closeup]
         [--occluder-width SHARE] [--saturation SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
-the object growing instead of shrinking) and/or every second or third frame (twice or three times the motion
+the object growing instead of shrinking) and/or every second to fifth frame (two to five times the motion
 per step, a galloping animal); `pingpong` plays it forward and then back to frame 0 (99 frames: a longer clip,
 where drift has twice the time to build up, ending where it began). The variant
 is a temporary folder of links to the sequence's files, renumbered. --size resamples the frames (bicubic)
@@ -78,7 +78,7 @@ def overrides_only(doc):
     return args.set
 
 
-VARIANTS = ["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "pingpong"]
+VARIANTS = ["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "every4", "every5", "pingpong"]
 PERTURBATIONS = ["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
                  "roll", "zoomin", "desaturate", "cast", "pan", "enter", "closeup"]
 
@@ -90,7 +90,7 @@ def variant_sequence(seq_dir, variant, workdir):
     order = list(range(len(frames)))
     if variant.startswith("reversed"):
         order.reverse()
-    if variant.endswith(("every2", "every3")):
+    if "every" in variant:
         order = order[::int(variant[-1])]
     if variant == "pingpong":  # forward, then back to the start: twice as long, the start's pose at the end
         order = order + order[-2::-1]

@@ -48,6 +48,31 @@ std::pair<cv::Rect, cv::Mat> corner_region(const Points& points, bool closed, co
   return {roi, contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi)};
 }
 
+// The contour's shift from `from` to `to` found by matching its inside (shrunk 4x) over a window reaching
+// `reach` px each way: where LK from rest finds too little, the motion went beyond its pyramid's reach.
+cv::Point coarse_shift(SharedFrame& from, SharedFrame& to, const Points& points, bool closed, const TrackSettings& s,
+                       int reach) {
+  constexpr int kShrink = 4;
+  const cv::Size size = from.grey().size();
+  auto [roi, mask] = corner_region(points, closed, s, size);
+  if (roi.width < 4 * kShrink || roi.height < 4 * kShrink) return {};
+  const cv::Rect area = cv::Rect(roi.x - reach, roi.y - reach, roi.width + 2 * reach, roi.height + 2 * reach) &
+                        cv::Rect(cv::Point(), size);
+  cv::Mat templ, templ_mask, search, score;
+  cv::resize(from.grey()(roi), templ, cv::Size(), 1.0 / kShrink, 1.0 / kShrink, cv::INTER_AREA);
+  cv::resize(mask, templ_mask, templ.size(), 0, 0, cv::INTER_AREA);
+  cv::resize(to.grey()(area), search, cv::Size(), 1.0 / kShrink, 1.0 / kShrink, cv::INTER_AREA);
+  if (search.cols < templ.cols || search.rows < templ.rows || cv::countNonZero(templ_mask) < 16) return {};
+  templ.convertTo(templ, CV_32F);
+  search.convertTo(search, CV_32F);
+  templ_mask.convertTo(templ_mask, CV_32F, 1.0 / 255.0);
+  cv::matchTemplate(search, templ, score, cv::TM_SQDIFF, templ_mask);
+  cv::Point best;
+  cv::minMaxLoc(score, nullptr, nullptr, &best, nullptr);
+  const cv::Point at = area.tl() + best * kShrink;
+  return at - roi.tl();
+}
+
 }  // namespace
 
 Points apply_motion(const cv::Mat& h, const Points& points) {
@@ -74,13 +99,13 @@ void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, 
 }
 
 std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
-                                      const TrackSettings& s) {
+                                      const TrackSettings& s, cv::Point guess) {
   CornerFlows& cache = to.flows_from(from.index(), {s.lk_window, s.lk_levels, s.lk_iterations, s.lk_epsilon});
   std::vector<CornerFlow> flows(corners.size());
   std::vector<cv::Point2f> missing;
   std::vector<size_t> slot;
   for (size_t k = 0; k < corners.size(); ++k)
-    if (!cache.find(corners[k], flows[k])) missing.push_back(corners[k]), slot.push_back(k);
+    if (!cache.find(corners[k], flows[k], guess)) missing.push_back(corners[k]), slot.push_back(k);
   if (missing.empty()) return flows;
   const cv::Size window(s.lk_window, s.lk_window);
   const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, s.lk_iterations, s.lk_epsilon);
@@ -89,12 +114,18 @@ std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const 
   std::vector<float> err;
   const std::vector<cv::Mat>& from_pyramid = from.pyramid(s.lk_window, s.lk_levels);
   const std::vector<cv::Mat>& to_pyramid = to.pyramid(s.lk_window, s.lk_levels);
-  cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term);
+  if (guess != cv::Point()) {
+    for (const cv::Point2f& c : missing) forward.push_back(c + cv::Point2f(guess));
+    cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term,
+                             cv::OPTFLOW_USE_INITIAL_FLOW);
+  } else {
+    cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term);
+  }
   cv::calcOpticalFlowPyrLK(to_pyramid, from_pyramid, forward, backward, ok_b, err, window, s.lk_levels, term,
                            cv::OPTFLOW_USE_INITIAL_FLOW);
   for (size_t j = 0; j < missing.size(); ++j) {
     flows[slot[j]] = {forward[j], backward[j], ok_f[j] && ok_b[j]};
-    cache.insert(missing[j], flows[slot[j]]);
+    cache.insert(missing[j], flows[slot[j]], guess);
   }
   return flows;
 }
@@ -106,7 +137,23 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   const std::vector<cv::Point2f> corners = chosen ? *chosen : motion_corners(from, points, closed, s);
   if (corners.empty()) return est;
   // Forward and back with LK; corners another contour already tracked between these frames are reused.
-  const std::vector<CornerFlow> flows = track_corners(from, to, corners, s);
+  std::vector<CornerFlow> flows = track_corners(from, to, corners, s);
+  // Few corners checked back: the motion went beyond LK's reach from rest (a fast animal, a few frames
+  // apart). LK again from the contour's shift found by a coarse match of its inside; each corner keeps the
+  // track that checks back better.
+  const auto error = [](const CornerFlow& f, cv::Point2f c) {
+    return f.ok ? std::hypot(f.backward.x - c.x, f.backward.y - c.y) : INFINITY;
+  };
+  const auto checked = std::count_if(flows.begin(), flows.end(),
+                                     [&](const CornerFlow& f) { return error(f, corners[&f - flows.data()]) <= s.fb_threshold; });
+  if (s.coarse_match_reach > 0 && static_cast<double>(checked) < s.coarse_match_below * static_cast<double>(corners.size())) {
+    const cv::Point shift = coarse_shift(from, to, points, closed, s, s.coarse_match_reach);
+    if (shift != cv::Point()) {
+      const std::vector<CornerFlow> shifted = track_corners(from, to, corners, s, shift);
+      for (size_t k = 0; k < corners.size(); ++k)
+        if (error(shifted[k], corners[k]) < error(flows[k], corners[k])) flows[k] = shifted[k];
+    }
+  }
 
   std::vector<cv::Point2f> src, dst;
   for (size_t k = 0; k < corners.size(); ++k) {

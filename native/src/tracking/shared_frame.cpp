@@ -99,22 +99,24 @@ Gains SharedFrame::gain_from(SharedFrame& from) {
   return gain;
 }
 
-uint64_t CornerFlows::key(cv::Point2f corner) {
-  const auto x = static_cast<uint32_t>(std::lround(corner.x)), y = static_cast<uint32_t>(std::lround(corner.y));
-  return (static_cast<uint64_t>(x) << 32) | y;
+uint64_t CornerFlows::key(cv::Point2f corner, cv::Point guess) {
+  // 16 bits each: corners lie in the frame (under 65 536 px), guesses within +-32 768 px.
+  const auto field = [](long v) { return static_cast<uint64_t>(static_cast<uint16_t>(v)); };
+  return field(std::lround(corner.x)) << 48 | field(std::lround(corner.y)) << 32 | field(guess.x + 32768) << 16 |
+         field(guess.y + 32768);
 }
 
-bool CornerFlows::find(cv::Point2f corner, CornerFlow& flow) const {
+bool CornerFlows::find(cv::Point2f corner, CornerFlow& flow, cv::Point guess) const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  const auto found = flows_.find(key(corner));
+  const auto found = flows_.find(key(corner, guess));
   if (found == flows_.end()) return false;
   flow = found->second;
   return true;
 }
 
-void CornerFlows::insert(cv::Point2f corner, const CornerFlow& flow) {
+void CornerFlows::insert(cv::Point2f corner, const CornerFlow& flow, cv::Point guess) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  flows_.emplace(key(corner), flow);
+  flows_.emplace(key(corner, guess), flow);
 }
 
 SharedFrame& SharedFrames::get(int index, int keep, int keep_too) {

@@ -34,7 +34,7 @@ void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, 
 // LK forward from `from` to `to` and back of each corner, through the frames' shared cache: a corner already
 // tracked between these frames with these LK settings (by another contour) is not tracked again.
 std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
-                                      const TrackSettings& settings);
+                                      const TrackSettings& settings, cv::Point guess = {});
 
 // Predicts where `points` (at frame `from`) are in frame `to`, using (and filling) the frames' shared
 // pyramids, corner map and corner flows; `corners`, when given, are motion_corners(from, points, ...)

@@ -72,6 +72,13 @@ struct TrackSettings {
   double lk_epsilon = 0.01;      // LK stops on a level once an update moves the corner less than this, px
   int max_corners = 200;         // corners tracked per contour, count
   double fb_threshold = 1.0;     // forward-backward error above which a corner is rejected, px
+  // Fast motion: where fewer than coarse_match_below of the corners check back (LK from rest lost them: the
+  // contour moved beyond its pyramid's reach), LK is run again from the contour's shift found by matching
+  // its inside, shrunk 4x, up to coarse_match_reach px each way; each corner keeps the track that checks back
+  // better (0: never). DAVIS every fourth frame 0.706 / 0.695 without, 0.836 / 0.846 with it
+  // (docs/benchmarks.md, "Fast motion").
+  double coarse_match_below = 0.3;  // share of the corners
+  int coarse_match_reach = 128;     // px
   double ransac_threshold = 2.0; // RANSAC inlier distance for the global motion, px
   // Open contours: corners are taken up to this far from the polyline on both sides, px. (Closed contours
   // use their inside only: outside is background moving its own way, measured worse on DAVIS.)

@@ -32,11 +32,12 @@ struct CornerFlow {
 
 class CornerFlows {
  public:
-  bool find(cv::Point2f corner, CornerFlow& flow) const;
-  void insert(cv::Point2f corner, const CornerFlow& flow);
+  // `guess`: the offset (whole px) LK started the corner from; each guess has its own flow.
+  bool find(cv::Point2f corner, CornerFlow& flow, cv::Point guess = {}) const;
+  void insert(cv::Point2f corner, const CornerFlow& flow, cv::Point guess = {});
 
  private:
-  static uint64_t key(cv::Point2f corner);
+  static uint64_t key(cv::Point2f corner, cv::Point guess);
   mutable std::mutex mutex_;
   std::unordered_map<uint64_t, CornerFlow> flows_;
 };
