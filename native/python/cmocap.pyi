@@ -337,6 +337,8 @@ class TrackSettings:
     lk_epsilon: float            # px, default 0.01
     max_corners: int             # default 200
     fb_threshold: float          # px, default 1.0
+    coarse_match_below: float    # share of the corners, default 0.3 (fewer checking back: the coarse match runs)
+    coarse_match_reach: int      # px each way, default 128 (0: never; fast motion)
     ransac_threshold: float      # px, default 2.0
     feature_band: float          # px, default 15 (open contours)
     local_radius: float          # fraction of the bounding-box diagonal, default 0.2

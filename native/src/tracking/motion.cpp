@@ -139,22 +139,20 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   // Forward and back with LK; corners another contour already tracked between these frames are reused.
   std::vector<CornerFlow> flows = track_corners(from, to, corners, s);
   // Few corners checked back: the motion went beyond LK's reach from rest (a fast animal, a few frames
-  // apart). LK again, for the corners that did not check back, from the contour's shift found by a coarse
-  // match of its inside; each keeps the track that checks back better.
+  // apart). LK again from the contour's shift found by a coarse match of its inside; each corner keeps the
+  // track that checks back better. (Tracking again only those that did not check back lost more runs with
+  // posts in front: docs/benchmarks.md, "Fast motion".)
   const auto error = [](const CornerFlow& f, cv::Point2f c) {
     return f.ok ? std::hypot(f.backward.x - c.x, f.backward.y - c.y) : INFINITY;
   };
-  std::vector<cv::Point2f> lost;  // the corners that did not check back, and their places in `corners`
-  std::vector<size_t> slot;
-  for (size_t k = 0; k < corners.size(); ++k)
-    if (!(error(flows[k], corners[k]) <= s.fb_threshold)) lost.push_back(corners[k]), slot.push_back(k);
-  const auto checked = static_cast<double>(corners.size() - lost.size());
-  if (s.coarse_match_reach > 0 && checked < s.coarse_match_below * static_cast<double>(corners.size())) {
+  const auto checked = std::count_if(flows.begin(), flows.end(),
+                                     [&](const CornerFlow& f) { return error(f, corners[&f - flows.data()]) <= s.fb_threshold; });
+  if (s.coarse_match_reach > 0 && static_cast<double>(checked) < s.coarse_match_below * static_cast<double>(corners.size())) {
     const cv::Point shift = coarse_shift(from, to, points, closed, s, s.coarse_match_reach);
     if (shift != cv::Point()) {
-      const std::vector<CornerFlow> shifted = track_corners(from, to, lost, s, shift);
-      for (size_t j = 0; j < lost.size(); ++j)
-        if (error(shifted[j], lost[j]) < error(flows[slot[j]], lost[j])) flows[slot[j]] = shifted[j];
+      const std::vector<CornerFlow> shifted = track_corners(from, to, corners, s, shift);
+      for (size_t k = 0; k < corners.size(); ++k)
+        if (error(shifted[k], corners[k]) < error(flows[k], corners[k])) flows[k] = shifted[k];
     }
   }
 
