@@ -6,7 +6,7 @@ unassisted and assisted (key every 10 frames), prints a table and writes the per
 
     /usr/bin/python3 tools/bench/bench_tracking_davis.py [--sequence DIR] [--plot PNG] [--set name=value ...]
         [--variant reversed|every2|reversed-every2|every3|reversed-every3|every4|every5|pingpong] [--size WxH]
-        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast|pan|enter|closeup]
+        [--perturb shake|flicker|darken|brighten|occlude|zoom|shrink|grey|blur|noise|roll|zoomin|desaturate|cast|pan|enter|closeup|herd]
         [--occluder-width SHARE] [--saturation SHARE]
 
 --variant checks generalisation on the same footage played differently: backwards in time (other motion,
@@ -38,7 +38,10 @@ moves every frame left by 0.35 of the image width times sin(pi t) over the clip 
 border repeated), a camera panning ahead of the animal so that up to about a third of it leaves the frame at
 the left and comes back; `enter` cuts away the left 29 % of every frame, so that the horse comes into the
 frame across its left edge (at frame 0 its front third is in; by about frame 35 all of it), and `closeup`
-magnifies the middle half of every frame 2x (the subject cut by the frame's edges through most of the clip).
+magnifies the middle half of every frame 2x (the subject cut by the frame's edges through most of the clip);
+`herd` puts a second horse and rider behind the tracked one (the clip's own 25 frames on, 0.8x about the
+frame's centre, then 170 px right and 40 px up; hidden where the tracked one is in front; not in the masks):
+a look-alike beside it.
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -80,7 +83,7 @@ def overrides_only(doc):
 
 VARIANTS = ["reversed", "every2", "reversed-every2", "every3", "reversed-every3", "every4", "every5", "pingpong"]
 PERTURBATIONS = ["shake", "flicker", "darken", "brighten", "occlude", "zoom", "shrink", "grey", "blur", "noise",
-                 "roll", "zoomin", "desaturate", "cast", "pan", "enter", "closeup"]
+                 "roll", "zoomin", "desaturate", "cast", "pan", "enter", "closeup", "herd"]
 
 
 def variant_sequence(seq_dir, variant, workdir):
@@ -179,6 +182,16 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
             box = (slice(h // 4, h - h // 4), slice(w // 4, w - w // 4))
             image = cv2.resize(image[box], (w, h), interpolation=cv2.INTER_CUBIC)
             mask = cv2.resize(mask[box], (w, h), interpolation=cv2.INTER_NEAREST)
+        elif kind == "herd":
+            # A second horse behind this one (the horse and rider 25 frames on, 0.8x about the frame's centre,
+            # then 170 px right and 40 px up), hidden where this one is in front: a look-alike beside it.
+            j = (k + 25) % len(frames)
+            other, other_mask = cv2.imread(str(frames[j])), cv2.imread(str(masks[j]), cv2.IMREAD_GRAYSCALE)
+            h, w = mask.shape
+            place = np.float32([[0.8, 0, 0.1 * w + 170], [0, 0.8, 0.1 * h - 40]])
+            other = cv2.warpAffine(other, place, (w, h), flags=cv2.INTER_AREA)
+            alpha = cv2.warpAffine((other_mask > 0).astype(np.float32), place, (w, h)) * (mask == 0)
+            image = (image * (1 - alpha[..., None]) + other * alpha[..., None]).astype(np.uint8)
         elif kind == "enter":
             # The frame's left 29 % cut away: at frame 0 the front third of the horse is in the frame, and it
             # comes in across the left edge until about frame 35.
