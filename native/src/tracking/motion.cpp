@@ -145,9 +145,9 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   const auto error = [](const CornerFlow& f, cv::Point2f c) {
     return f.ok ? std::hypot(f.backward.x - c.x, f.backward.y - c.y) : INFINITY;
   };
-  const auto checked = std::count_if(flows.begin(), flows.end(),
-                                     [&](const CornerFlow& f) { return error(f, corners[&f - flows.data()]) <= s.fb_threshold; });
-  if (s.coarse_match_reach > 0 && static_cast<double>(checked) < s.coarse_match_below * static_cast<double>(corners.size())) {
+  double checked = 0.0;
+  for (size_t k = 0; k < corners.size(); ++k) checked += error(flows[k], corners[k]) <= s.fb_threshold;
+  if (s.coarse_match_reach > 0 && checked < s.coarse_match_below * static_cast<double>(corners.size())) {
     const cv::Point shift = coarse_shift(from, to, points, closed, s, s.coarse_match_reach);
     if (shift != cv::Point()) {
       const std::vector<CornerFlow> shifted = track_corners(from, to, corners, s, shift);
