@@ -39,9 +39,9 @@ border repeated), a camera panning ahead of the animal so that up to about a thi
 the left and comes back; `enter` cuts away the left 29 % of every frame, so that the horse comes into the
 frame across its left edge (at frame 0 its front third is in; by about frame 35 all of it), and `closeup`
 magnifies the middle half of every frame 2x (the subject cut by the frame's edges through most of the clip);
-`herd` puts a second horse and rider behind the tracked one (the clip's own 25 frames on, 0.8x about the
+`herd` puts a second horse and rider behind the tracked one (the clip's own played backwards, 0.8x about the
 frame's centre, then 170 px right and 40 px up; hidden where the tracked one is in front; not in the masks):
-a look-alike beside it.
+a look-alike coming the other way, passing behind it.
 Frames are rewritten as JPEG (quality 95).
 
 --drawn-start K:PX (outside the protocol): frame 0's contour as an artist clicks it instead of the mask's exact
@@ -183,9 +183,10 @@ def perturbed_sequence(seq_dir, kind, workdir, seed=0, occluder=0.05, saturation
             image = cv2.resize(image[box], (w, h), interpolation=cv2.INTER_CUBIC)
             mask = cv2.resize(mask[box], (w, h), interpolation=cv2.INTER_NEAREST)
         elif kind == "herd":
-            # A second horse behind this one (the horse and rider 25 frames on, 0.8x about the frame's centre,
-            # then 170 px right and 40 px up), hidden where this one is in front: a look-alike beside it.
-            j = (k + 25) % len(frames)
+            # A second horse behind this one (the clip's horse and rider played backwards, 0.8x about the frame's
+            # centre, then 170 px right and 40 px up), hidden where this one is in front: a look-alike coming
+            # the other way, passing behind it.
+            j = len(frames) - 1 - k
             other, other_mask = cv2.imread(str(frames[j])), cv2.imread(str(masks[j]), cv2.IMREAD_GRAYSCALE)
             h, w = mask.shape
             place = np.float32([[0.8, 0, 0.1 * w + 170], [0, 0.8, 0.1 * h - 40]])
