@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "cmocap/tracking/confidence.hpp"
 #include "cmocap/tracking/tracker.hpp"
@@ -79,4 +82,47 @@ TEST(TrackingConfidence, AStepOntoAVanishedObjectIsFlagged) {
   const auto lost = cmocap::track_range(vanishes, 0, 1, start, {}, true, settings);
   EXPECT_GT(kept[1].confidence, 0.75);
   EXPECT_LT(lost[1].confidence, 0.35);
+}
+
+TEST(TrackingConfidence, AreaConsistencyFallsOutsideItsToleranceEitherWay) {
+  EXPECT_DOUBLE_EQ(cmocap::area_consistency(500.0, 500.0), 1.0);
+  EXPECT_DOUBLE_EQ(cmocap::area_consistency(500.0 * std::exp(0.1), 500.0), 1.0);  // within e^0.15
+  EXPECT_NEAR(cmocap::area_consistency(500.0 * std::exp(0.65), 500.0), std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(cmocap::area_consistency(500.0 / std::exp(0.65), 500.0), std::exp(-1.0), 1e-12);
+  EXPECT_EQ(cmocap::area_consistency(0.0, 500.0), 0.0);
+  EXPECT_EQ(cmocap::area_consistency(500.0, 0.0), 0.0);
+}
+
+namespace {
+
+// Six frames of the disc growing from kRadius to 1.4 kRadius about its centre: its skin stretched with it (the
+// camera closing in: LK sees the growth) or left as it is (a look-alike of its colours joining it: the motion
+// does not grow the contour, the colours do). Returns the last frame's tracked result.
+cmocap::TrackedFrame grown(bool skin_stretched) {
+  const cv::Mat skin = tracking_scenes::texture(kSize, {40, 70, 190}, 60.0, 2);
+  std::vector<cv::Mat> frames;
+  for (int t = 0; t <= 5; ++t) {
+    const double s = 1.0 + 0.08 * t;
+    cv::Mat painted = skin;  // shares skin's pixels: warped into a new image below, never in place
+    if (skin_stretched) {
+      const cv::Mat zoom = (cv::Mat_<double>(2, 3) << s, 0, (1 - s) * kCentre.x, 0, s, (1 - s) * kCentre.y);
+      cv::Mat stretched;
+      cv::warpAffine(skin, stretched, zoom, kSize, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+      painted = stretched;
+    }
+    frames.push_back(tracking_scenes::paint_disc(background(), painted, kCentre.x, kCentre.y, s * kRadius));
+  }
+  cmocap::InMemoryFrames provider(frames);
+  return cmocap::track_range(provider, 0, 5, tracking_scenes::circle(kCentre, kRadius, 64), {}, true, {}).back();
+}
+
+}  // namespace
+
+TEST(TrackingConfidence, ARegionGrownWhereItsMotionDidNotGrowItIsFlagged) {
+  const cmocap::TrackedFrame zoomed = grown(true), joined = grown(false);
+  // Both times the contour is on the grown disc, where the colours change all round.
+  for (const auto* f : {&zoomed, &joined})
+    for (const auto& p : f->points) EXPECT_LT(std::abs(glm::distance(p, kCentre) - 1.4 * kRadius), 2.0);
+  EXPECT_GT(zoomed.confidence, 0.7);
+  EXPECT_LT(joined.confidence, 0.75 * zoomed.confidence);
 }

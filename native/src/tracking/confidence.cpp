@@ -39,4 +39,9 @@ double colour_fit(const cv::Mat& bgr, const Points& points, const LogRatioTable&
   return counted > 0 ? std::clamp(sum / counted / (2.0 * clip), 0.0, 1.0) : 0.0;
 }
 
+double area_consistency(double area, double expected, double tolerance, double scale) {
+  if (!(area > 0.0) || !(expected > 0.0) || !(scale > 0.0)) return 0.0;
+  return std::exp(-std::max(0.0, std::abs(std::log(area / expected)) - tolerance) / scale);
+}
+
 }  // namespace cmocap

@@ -85,6 +85,7 @@ void restart_run(ContourRun& run, SharedFrame& frame, const Points& points) {
   }
   run.whole = run.current;
   run.whole_age = 0;
+  run.predicted_area = std::abs(signed_area(run.current));
   run.shares = arc_shares(run.current, run.closed);
   const int n = static_cast<int>(points.size());
   if (run.settings.snake && !run.snake.fits(n, run.closed)) run.snake = SnakeSystem(n, run.closed, run.settings.snake_settings);
@@ -116,6 +117,11 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   if (guide && guide->points.size() == guess.size()) {
     const double w = std::clamp(guide->weight, 0.0, 1.0);
     for (size_t i = 0; i < guess.size(); ++i) guess[i] = (1.0 - w) * guess[i] + w * guide->points[i];
+  }
+
+  if (closed) {
+    const double before = std::abs(signed_area(at_from)), predicted = std::abs(signed_area(guess));
+    if (before > 0.0) run.predicted_area *= predicted / before;
   }
 
   // 2. Appearance refinement onto the object boundary (closed contours).
@@ -164,6 +170,9 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     // The colours across the contour flag most of the frames where it went wrong (docs/benchmarks.md,
     // "Confidence").
     if (has_colours) c = 0.5 * c + 0.5 * fit;
+    // A region grown or shrunk where its motion did not make it (a look-alike taken in): docs/benchmarks.md,
+    // "A look-alike beside the subject".
+    c *= 0.4 + 0.6 * area_consistency(std::abs(signed_area(guess)), run.predicted_area);
   } else {
     // Edges and static background corners stay strong where an open contour slipped onto another edge; the
     // colours either side do not (docs/benchmarks.md, open contours over parts).

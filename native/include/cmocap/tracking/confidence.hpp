@@ -23,4 +23,11 @@ double edge_support(const TiledMap& edges, const Points& points);
 double colour_fit(const cv::Mat& bgr, const Points& points, const LogRatioTable& table, double offset = 3.0,
                   double clip = 3.0);
 
+// How well a closed contour's enclosed `area` agrees with the area its motion predictions alone would have
+// given it since its (re)start (`expected`, px^2): 1 while they agree within a factor e^tolerance, falling
+// by e^-1 for each further `scale` of |log(area / expected)|; 0 for a degenerate area. A contour that took in a
+// look-alike next to the object (its colours, its own motion) grows where the motion does not make it grow,
+// though the colours across it fit all round.
+double area_consistency(double area, double expected, double tolerance = 0.15, double scale = 0.5);
+
 }  // namespace cmocap

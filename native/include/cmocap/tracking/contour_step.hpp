@@ -27,6 +27,9 @@ struct ContourRun {
   int whole_age = 0;      // steps since `whole` was last renewed
   Gains gain;             // how much brighter the current frame is than the one the colours were learned in
   std::vector<double> shares;  // each point's share of the contour's length where the run was (re)started
+  // Closed contours: the area where the run was (re)started, changed by each step as its motion prediction
+  // changed the contour's area (px^2), for the confidence's area consistency.
+  double predicted_area = 0.0;
 };
 
 // Whether a step of this contour follows the frames' brightness (closed, refined by segmentation, with
