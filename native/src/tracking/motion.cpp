@@ -48,11 +48,17 @@ std::pair<cv::Rect, cv::Mat> corner_region(const Points& points, bool closed, co
   return {roi, contour_region_mask(points, closed, closed ? 0.0 : s.feature_band, roi)};
 }
 
+// How far tracking the corner back from where LK took it ends from the corner, px (infinite where LK failed).
+double fb_error(const CornerFlow& flow, cv::Point2f corner) {
+  return flow.ok ? std::hypot(flow.backward.x - corner.x, flow.backward.y - corner.y) : INFINITY;
+}
+
 // The contour's shift from `from` to `to` found by matching its inside (shrunk 4x) over a window reaching
-// `reach` px each way: where LK from rest finds too little, the motion went beyond its pyramid's reach.
-cv::Point coarse_shift(SharedFrame& from, SharedFrame& to, const Points& points, bool closed, const TrackSettings& s,
-                       int reach) {
+// settings.coarse_match_reach px each way: where LK from rest finds too little, the motion went beyond its
+// pyramid's reach.
+cv::Point coarse_shift(SharedFrame& from, SharedFrame& to, const Points& points, bool closed, const TrackSettings& s) {
   constexpr int kShrink = 4;
+  const int reach = s.coarse_match_reach;
   const cv::Size size = from.grey().size();
   auto [roi, mask] = corner_region(points, closed, s, size);
   if (roi.width < 4 * kShrink || roi.height < 4 * kShrink) return {};
@@ -114,13 +120,10 @@ std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const 
   std::vector<float> err;
   const std::vector<cv::Mat>& from_pyramid = from.pyramid(s.lk_window, s.lk_levels);
   const std::vector<cv::Mat>& to_pyramid = to.pyramid(s.lk_window, s.lk_levels);
-  if (guess != cv::Point()) {
-    for (const cv::Point2f& c : missing) forward.push_back(c + cv::Point2f(guess));
-    cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term,
-                             cv::OPTFLOW_USE_INITIAL_FLOW);
-  } else {
-    cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term);
-  }
+  // Started at corner + guess (from rest, the corner itself: what LK starts from without an initial flow).
+  for (const cv::Point2f& c : missing) forward.push_back(c + cv::Point2f(guess));
+  cv::calcOpticalFlowPyrLK(from_pyramid, to_pyramid, missing, forward, ok_f, err, window, s.lk_levels, term,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
   cv::calcOpticalFlowPyrLK(to_pyramid, from_pyramid, forward, backward, ok_b, err, window, s.lk_levels, term,
                            cv::OPTFLOW_USE_INITIAL_FLOW);
   for (size_t j = 0; j < missing.size(); ++j) {
@@ -142,25 +145,20 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   // apart). LK again from the contour's shift found by a coarse match of its inside; each corner keeps the
   // track that checks back better. (Tracking again only those that did not check back lost more runs with
   // posts in front: docs/benchmarks.md, "Fast motion".)
-  const auto error = [](const CornerFlow& f, cv::Point2f c) {
-    return f.ok ? std::hypot(f.backward.x - c.x, f.backward.y - c.y) : INFINITY;
-  };
   double checked = 0.0;
-  for (size_t k = 0; k < corners.size(); ++k) checked += error(flows[k], corners[k]) <= s.fb_threshold;
+  for (size_t k = 0; k < corners.size(); ++k) checked += fb_error(flows[k], corners[k]) <= s.fb_threshold;
   if (s.coarse_match_reach > 0 && checked < s.coarse_match_below * static_cast<double>(corners.size())) {
-    const cv::Point shift = coarse_shift(from, to, points, closed, s, s.coarse_match_reach);
+    const cv::Point shift = coarse_shift(from, to, points, closed, s);
     if (shift != cv::Point()) {
       const std::vector<CornerFlow> shifted = track_corners(from, to, corners, s, shift);
       for (size_t k = 0; k < corners.size(); ++k)
-        if (error(shifted[k], corners[k]) < error(flows[k], corners[k])) flows[k] = shifted[k];
+        if (fb_error(shifted[k], corners[k]) < fb_error(flows[k], corners[k])) flows[k] = shifted[k];
     }
   }
 
   std::vector<cv::Point2f> src, dst;
   for (size_t k = 0; k < corners.size(); ++k) {
-    if (!flows[k].ok) continue;
-    const double e = std::hypot(flows[k].backward.x - corners[k].x, flows[k].backward.y - corners[k].y);
-    if (e > s.fb_threshold) continue;
+    if (fb_error(flows[k], corners[k]) > s.fb_threshold) continue;
     src.push_back(corners[k]);
     dst.push_back(flows[k].forward);
   }
