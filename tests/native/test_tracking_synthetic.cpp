@@ -108,7 +108,11 @@ TEST(TrackingSynthetic, BetweenTwoKeysTheContourStaysOnTheBoundaryAndHandsOverGr
   EXPECT_NEAR(angle_of_point_0(last), 60.0, 1e-6);
 }
 
-TEST(TrackingSynthetic, OpenContourOnAStraightEdgeMovingAlongItsNormalDoesNotCreep) {
+namespace {
+
+// An open contour on a straight edge that moves only along its normal (1.5 px a frame over 20 frames): each
+// point stays within 1 px of where the edge took it.
+void expect_no_creep(const cmocap::TrackSettings& settings) {
   const cv::Size size(200, 160);
   const cv::Mat left = tracking_scenes::texture({400, 160}, {60, 60, 60}, 30.0, 3);
   const cv::Mat right = tracking_scenes::texture({400, 160}, {200, 200, 200}, 30.0, 4);
@@ -128,12 +132,24 @@ TEST(TrackingSynthetic, OpenContourOnAStraightEdgeMovingAlongItsNormalDoesNotCre
   cmocap::InMemoryFrames provider(frames);
   Points start;
   for (int i = 0; i < 9; ++i) start.emplace_back(edge0 - 0.5, 40.0 + 10.0 * i);
-  const auto tracked = cmocap::track_range(provider, 0, count - 1, start, {}, false, cmocap::TrackSettings{});
+  const auto tracked = cmocap::track_range(provider, 0, count - 1, start, {}, false, settings);
   for (const auto& f : tracked)
     for (size_t i = 0; i < start.size(); ++i) {
       EXPECT_LT(std::abs(f.points[i].y - start[i].y), 1.0) << "frame " << f.frame << " point " << i;
       EXPECT_NEAR(f.points[i].x, start[i].x + speed * f.frame, 1.0) << "frame " << f.frame << " point " << i;
     }
+}
+
+}  // namespace
+
+TEST(TrackingSynthetic, OpenContourOnAStraightEdgeMovingAlongItsNormalDoesNotCreep) { expect_no_creep({}); }
+
+TEST(TrackingSynthetic, OpenContourOnAStraightEdgeOfAClipScaledUpDoesNotCreep) {
+  // Scaled up 4.27x to 854 px: the motion prediction works on the clip's own pixels (an 11 px LK window on
+  // the scaled image saw too little detail to pin the motion along the edge; the points drifted 2 px).
+  cmocap::TrackSettings s;
+  s.min_working_size = 854;
+  expect_no_creep(s);
 }
 
 TEST(TrackingSynthetic, GravityMovesAFreeContourInItsDirectionOnAFlatImage) {

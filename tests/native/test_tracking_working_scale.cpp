@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cmocap/tracking/frame_tracker.hpp"
+#include "cmocap/tracking/motion.hpp"
 #include "cmocap/tracking/shared_frame.hpp"
 #include "cmocap/tracking/tracker.hpp"
 #include "cmocap/tracking/working_scale.hpp"
@@ -117,4 +118,37 @@ TEST(WorkingScale, ADiscTrackedAtHalfResolutionStaysOnItsBoundaryInClipPixels) {
   const Points corrected = tracking_scenes::circle(centre0 + velocity, radius, 48);
   tracker.set_points(0, corrected);
   for (size_t i = 0; i < corrected.size(); ++i) EXPECT_LT(glm::distance(tracker.points(0)[i], corrected[i]), 1e-9);
+}
+
+TEST(WorkingScale, TheMotionOfAClipScaledUpIsPredictedOnItsOwnPixels) {
+  // A textured disc moving (6, -4) px on a 160x120 clip. Scaled up 4x, the prediction works on the clip's own
+  // pixels: the same points and global motion as the clip unscaled, converted (two ways to one result).
+  const cv::Size size(160, 120);
+  const auto centre = [](int t) { return glm::dvec2(70.0 + 6.0 * t, 60.0 - 4.0 * t); };
+  cmocap::InMemoryFrames provider(tracking_scenes::moving_disc_frames(size, 30.0, centre, 2));
+  const cmocap::WorkingScale up = cmocap::working_scale(size, 960, 640);
+  ASSERT_DOUBLE_EQ(up.sx, 4.0);
+  cmocap::SharedFrames own_frames(provider), up_frames(provider, up);
+  cmocap::SharedFrame& own_a = own_frames.get(0);
+  cmocap::SharedFrame& own_b = own_frames.get(1, 0);
+  cmocap::SharedFrame& up_a = up_frames.get(0);
+  cmocap::SharedFrame& up_b = up_frames.get(1, 0);
+  EXPECT_EQ(up_a.grey().size(), cv::Size(640, 480));
+  EXPECT_EQ(up_a.motion_grey().size(), size);
+  EXPECT_TRUE(own_a.motion_scale().identity());
+
+  const Points start = tracking_scenes::circle(centre(0), 30.0, 40);
+  const cmocap::TrackSettings s;
+  const cmocap::MotionEstimate own = cmocap::predict_motion(own_a, own_b, start, true, s);
+  const cmocap::MotionEstimate scaled = cmocap::predict_motion(up_a, up_b, up.to_working(start), true, s);
+  ASSERT_GT(own.tracked, 20);
+  EXPECT_EQ(scaled.tracked, own.tracked);
+  ASSERT_FALSE(scaled.global.empty());
+  const Points expected = up.to_working(own.points), globally = up.to_working(cmocap::apply_motion(own.global, start));
+  const Points moved = cmocap::apply_motion(scaled.global, up.to_working(start));
+  for (size_t i = 0; i < start.size(); ++i) {
+    EXPECT_LT(glm::distance(scaled.points[i], expected[i]), 1e-6) << "point " << i;
+    EXPECT_LT(glm::distance(moved[i], globally[i]), 1e-6) << "point " << i;
+    EXPECT_LT(glm::distance(own.points[i], start[i] + glm::dvec2(6.0, -4.0)), 0.5) << "point " << i;
+  }
 }

@@ -179,23 +179,35 @@ def test_large_frames_are_tracked_at_the_working_size_and_answered_in_clip_pixel
     assert not outside.any()
 
 
-def test_small_frames_scaled_up_to_the_minimum_working_size_track_as_the_same_frames_scaled_up_beforehand():
-    # Two ways to the same working image: the 160x120 scene with min_working_size 640 (scaled up 4x, bilinear,
-    # inside the tracker) and the scene scaled up 4x the same way beforehand, tracked as it is. The results
-    # are the same, in each clip's pixels.
+def test_small_frames_scaled_up_to_the_minimum_working_size_are_refined_on_the_scaled_image_and_move_by_their_own_pixels():
+    # A 160x120 scene with min_working_size 640 (scaled up 4x, bilinear, inside the tracker). Two ways to the
+    # same result each: the refinement (motion prediction off) works on the same image as the scene scaled up
+    # 4x beforehand and tracked as it is; the motion prediction (alone) works on the scene's own pixels, as
+    # tracking it unscaled does. Results in each clip's pixels.
     import cv2
     small = square_scene()
     large = [cv2.resize(f, (640, 480), interpolation=cv2.INTER_LINEAR) for f in small]
     s = cmocap.TrackSettings()
     assert s.min_working_size == 0 and "px" in cmocap.TrackSettings.min_working_size.__doc__
     s.min_working_size = 640
+    s.predict_motion = False
+    plain = cmocap.TrackSettings()
+    plain.predict_motion = False
     pts_small, conf_small, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=s)
-    pts_large, conf_large, _ = cmocap.track_contour(large, 0, (square_points(0) + 0.5) * 4.0 - 0.5, 5)
+    pts_large, conf_large, _ = cmocap.track_contour(large, 0, (square_points(0) + 0.5) * 4.0 - 0.5, 5, settings=plain)
     np.testing.assert_allclose((pts_small + 0.5) * 4.0 - 0.5, pts_large, atol=1e-6)
     np.testing.assert_allclose(conf_small, conf_large, atol=1e-9)
     # And it is not what the scene's own pixels give.
-    pts_own, _, _ = cmocap.track_contour(small, 0, square_points(0), 5)
+    pts_own, _, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=plain)
     assert np.abs(pts_own - pts_small).max() > 0.05
+
+    motion_only = cmocap.TrackSettings()
+    motion_only.segment = motion_only.snake = False
+    pts_own, _, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=motion_only)
+    motion_only.min_working_size = 640
+    pts_up, _, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=motion_only)
+    np.testing.assert_allclose(pts_up, pts_own, atol=1e-6)
+    assert np.abs(pts_own[5] - pts_own[0]).max() > 5.0  # the square moved, and the prediction with it
 
 
 def test_a_contour_of_a_few_points_is_tracked_with_points_between_and_returned_with_its_own():

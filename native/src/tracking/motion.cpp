@@ -53,21 +53,21 @@ double fb_error(const CornerFlow& flow, cv::Point2f corner) {
   return flow.ok ? std::hypot(flow.backward.x - corner.x, flow.backward.y - corner.y) : INFINITY;
 }
 
-// The contour's shift from `from` to `to` found by matching its inside (shrunk 4x) over a window reaching
-// settings.coarse_match_reach px each way: where LK from rest finds too little, the motion went beyond its
+// The contour's shift from `from` to `to` (`points` and the shift in motion px) found by matching its inside
+// (shrunk 4x) over a window reaching settings.coarse_match_reach px each way: where LK from rest finds too little, the motion went beyond its
 // pyramid's reach.
 cv::Point coarse_shift(SharedFrame& from, SharedFrame& to, const Points& points, bool closed, const TrackSettings& s) {
   constexpr int kShrink = 4;
   const int reach = s.coarse_match_reach;
-  const cv::Size size = from.grey().size();
+  const cv::Size size = from.motion_grey().size();
   auto [roi, mask] = corner_region(points, closed, s, size);
   if (roi.width < 4 * kShrink || roi.height < 4 * kShrink) return {};
   const cv::Rect area = cv::Rect(roi.x - reach, roi.y - reach, roi.width + 2 * reach, roi.height + 2 * reach) &
                         cv::Rect(cv::Point(), size);
   cv::Mat templ, templ_mask, search, score;
-  cv::resize(from.grey()(roi), templ, cv::Size(), 1.0 / kShrink, 1.0 / kShrink, cv::INTER_AREA);
+  cv::resize(from.motion_grey()(roi), templ, cv::Size(), 1.0 / kShrink, 1.0 / kShrink, cv::INTER_AREA);
   cv::resize(mask, templ_mask, templ.size(), 0, 0, cv::INTER_AREA);
-  cv::resize(to.grey()(area), search, cv::Size(), 1.0 / kShrink, 1.0 / kShrink, cv::INTER_AREA);
+  cv::resize(to.motion_grey()(area), search, cv::Size(), 1.0 / kShrink, 1.0 / kShrink, cv::INTER_AREA);
   if (search.cols < templ.cols || search.rows < templ.rows || cv::countNonZero(templ_mask) < 16) return {};
   templ.convertTo(templ, CV_32F);
   search.convertTo(search, CV_32F);
@@ -87,8 +87,9 @@ Points apply_motion(const cv::Mat& h, const Points& points) {
   return out;
 }
 
-std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points, bool closed, const TrackSettings& s) {
-  auto [roi, mask] = corner_region(points, closed, s, from.grey().size());
+std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& working_points, bool closed, const TrackSettings& s) {
+  const Points points = from.motion_scale().to_clip(working_points);
+  auto [roi, mask] = corner_region(points, closed, s, from.motion_grey().size());
   if (roi.empty()) return {};
   // 2 px in from the outline (a round-capped line over it: the cost of the outline, not of the region).
   if (closed) cv::polylines(mask, std::vector<std::vector<cv::Point>>{integer_polyline(points, roi.tl())}, true, 0, 5);
@@ -97,7 +98,7 @@ std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points,
 }
 
 void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, const TrackSettings& s) {
-  const auto region = corner_region(points, closed, s, frame.grey().size());
+  const auto region = corner_region(frame.motion_scale().to_clip(points), closed, s, frame.motion_grey().size());
   const cv::Rect& roi = region.first;
   if (roi.empty()) return;
   frame.corner_map(5).for_each_tile(roi, [](const cv::Mat&, cv::Rect) {},
@@ -133,11 +134,13 @@ std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const 
   return flows;
 }
 
-MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
-                              const TrackSettings& s, const std::vector<cv::Point2f>* chosen) {
+namespace {
+
+// predict_motion in the motion grey's pixels (`points` and `corners` in them).
+MotionEstimate predict_motion_px(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
+                                 const TrackSettings& s, const std::vector<cv::Point2f>& corners) {
   MotionEstimate est;
   est.points = points;
-  const std::vector<cv::Point2f> corners = chosen ? *chosen : motion_corners(from, points, closed, s);
   if (corners.empty()) return est;
   // Forward and back with LK; corners another contour already tracked between these frames are reused.
   std::vector<CornerFlow> flows = track_corners(from, to, corners, s);
@@ -213,6 +216,23 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
       moved += sum / weight;
     }
     est.points[i] = moved;
+  }
+  return est;
+}
+
+}  // namespace
+
+MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& working_points, bool closed,
+                              const TrackSettings& s, const std::vector<cv::Point2f>* chosen) {
+  MotionEstimate est = predict_motion_px(from, to, from.motion_scale().to_clip(working_points), closed, s,
+                                         chosen ? *chosen : motion_corners(from, working_points, closed, s));
+  // Back from the motion grey's pixels to the working image's.
+  const WorkingScale& scale = from.motion_scale();
+  if (scale.identity()) return est;
+  est.points = scale.to_working(est.points);
+  if (!est.global.empty()) {
+    const cv::Mat t = (cv::Mat_<double>(3, 3) << scale.sx, 0, 0.5 * scale.sx - 0.5, 0, scale.sy, 0.5 * scale.sy - 0.5, 0, 0, 1);
+    est.global = t * est.global * t.inv();
   }
   return est;
 }

@@ -26,6 +26,7 @@ void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& sca
   gains_.clear();
   bgr_.release();
   grey_.release();
+  motion_grey_.release();
   index_ = -1;  // until loaded: a load that throws leaves an empty slot, not a stale one
   if (scale.identity()) {
     // Read-only views of the provider's images: no copies (the reference counts keep them alive).
@@ -39,6 +40,9 @@ void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& sca
     bgr_ = scaled_bgr_;
     grey_ = scaled_grey_;
   }
+  const bool scaled_up = scale.sx > 1.0 || scale.sy > 1.0;
+  motion_grey_ = scaled_up ? frames.grey(index) : grey_;
+  motion_scale_ = scaled_up ? scale : WorkingScale{grey_.size()};
   index_ = index;
 }
 
@@ -46,7 +50,7 @@ const std::vector<cv::Mat>& SharedFrame::pyramid(int window, int levels) {
   const std::lock_guard<std::mutex> lock(mutex_);
   Pyramid& p = pyramids_[{window, levels}];
   if (p.index != index_) {
-    cv::buildOpticalFlowPyramid(grey_, p.levels, cv::Size(window, window), levels);
+    cv::buildOpticalFlowPyramid(motion_grey_, p.levels, cv::Size(window, window), levels);
     p.index = index_;
   }
   return p.levels;
@@ -66,7 +70,7 @@ const TiledMap& SharedFrame::corner_map(int block_size) {
   const std::lock_guard<std::mutex> lock(mutex_);
   std::unique_ptr<TiledMap>& map = corners_[block_size];
   if (!map)
-    map = std::make_unique<TiledMap>(grey_, 2, corner_map_margin(block_size), [block_size](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
+    map = std::make_unique<TiledMap>(motion_grey_, 2, corner_map_margin(block_size), [block_size](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
       compute_corner_tile(padded, inner, block_size, out);
     }, kCornerTile);
   return *map;

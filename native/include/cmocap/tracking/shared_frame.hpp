@@ -60,13 +60,19 @@ class SharedFrame {
   int index() const { return index_; }
   const cv::Mat& bgr() const { return bgr_; }
   const cv::Mat& grey() const { return grey_; }
+  // The grey image the motion prediction works on (its corners, LK and coarse match), and the scale from its
+  // pixels to the working image's: the clip's own pixels when the working image is scaled up from them (an LK
+  // window in working px would see too little of the clip's detail to pin the motion along an edge:
+  // docs/benchmarks.md, "Small clips"), else the working grey itself (identity).
+  const cv::Mat& motion_grey() const { return motion_grey_; }
+  const WorkingScale& motion_scale() const { return motion_scale_; }
 
-  // The LK pyramid (cv::buildOpticalFlowPyramid, with derivatives) for a window side (px) and level count,
-  // built on first use in this frame. These three are thread-safe.
+  // The LK pyramid (cv::buildOpticalFlowPyramid, with derivatives) of the motion grey for a window side (px)
+  // and level count, built on first use in this frame. These three are thread-safe.
   const std::vector<cv::Mat>& pyramid(int window, int levels);
   // The snake's edge map (compute_edge_tile) for a smoothing sigma (px) and full-strength contrast.
   const TiledMap& edge_map(double sigma, double contrast);
-  // The corner-strength map (compute_corner_tile) for a block size, px.
+  // The corner-strength map (compute_corner_tile) of the motion grey for a block size, px.
   const TiledMap& corner_map(int block_size);
   // The corners already tracked from frame `from` into this one with these LK settings.
   CornerFlows& flows_from(int from, const LkParameters& lk);
@@ -81,7 +87,8 @@ class SharedFrame {
     std::vector<cv::Mat> levels;
   };
   int index_ = -1;
-  cv::Mat bgr_, grey_;
+  cv::Mat bgr_, grey_, motion_grey_;
+  WorkingScale motion_scale_;
   cv::Mat scaled_bgr_, scaled_grey_;  // own buffers of the scaled-down frame, reused
   std::mutex mutex_;
   std::map<std::pair<int, int>, Pyramid> pyramids_;
