@@ -152,3 +152,23 @@ TEST(WorkingScale, TheMotionOfAClipScaledUpIsPredictedOnItsOwnPixels) {
     EXPECT_LT(glm::distance(own.points[i], start[i] + glm::dvec2(6.0, -4.0)), 0.5) << "point " << i;
   }
 }
+
+TEST(WorkingScale, ACorrectionIsGivenBackAsItWasGivenWhateverTheScale) {
+  // Scaled by 0.7 (no power of two), points converted to working px and back are rounded: the frame tracker
+  // gives a correction back as it was set until it steps on, then where it tracked to.
+  const cv::Size size(320, 240);
+  const auto centre = [](int t) { return glm::dvec2(150.0 + 3.0 * t, 120.0); };
+  cmocap::InMemoryFrames provider(tracking_scenes::moving_disc_frames(size, 40.0, centre, 4));
+  cmocap::TrackSettings s;
+  s.working_size = 224;
+  const Points start = tracking_scenes::circle(centre(0), 40.0, 30);
+  cmocap::FrameTracker tracker(provider, 0, 3, {{start, true, s}});
+  EXPECT_EQ(tracker.points(0), start);
+  tracker.advance();
+  const Points corrected = tracking_scenes::circle(centre(1) + glm::dvec2(0.1, 0.3), 40.0, 30);
+  tracker.set_points(0, corrected);
+  EXPECT_EQ(tracker.points(0), corrected);
+  const Points there = tracker.advance()[0].points;
+  EXPECT_EQ(tracker.points(0), there);
+  for (const auto& p : there) EXPECT_LT(std::abs(glm::distance(p, centre(2)) - 40.0), 1.5);
+}

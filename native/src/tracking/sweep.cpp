@@ -81,9 +81,14 @@ Sweep::Sweep(FrameProvider& frames, int direction, std::vector<Leg> legs)
   }
   corners_.resize(legs_.size());
   corners_frame_.assign(legs_.size(), -1);
+  given_.resize(legs_.size());
   for (size_t i = 0; i < legs_.size(); ++i)
-    if (legs_[i].first == frame_)
-      restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(legs_[i].anchors.at(frame_)));
+    if (legs_[i].first == frame_) restart_from(i, frames_of(i).get(frame_), legs_[i].anchors.at(frame_));
+}
+
+void Sweep::restart_from(size_t i, SharedFrame& frame, const Points& points) {
+  restart_run(runs_[i], frame, scale_[i].to_working(points));
+  given_[i] = points;
 }
 
 bool Sweep::covers(const Leg& leg, int frame) const {
@@ -112,7 +117,9 @@ bool Sweep::carried(size_t i, int to) const {
 
 bool Sweep::in_frame(size_t i) const { return covers(legs_.at(i), frame_); }
 
-Points Sweep::points(size_t i) const { return scale_.at(i).to_clip(runs_.at(i).current); }
+Points Sweep::points(size_t i) const { return given_.at(i).empty() ? tracked_points(i) : given_[i]; }
+
+Points Sweep::tracked_points(size_t i) const { return scale_.at(i).to_clip(runs_.at(i).current); }
 
 void Sweep::restart(size_t i, const Points& points) {
   if (!in_frame(i)) throw InvalidArgument("sweep: contour " + std::to_string(i) + " is not tracked in this frame");
@@ -120,7 +127,7 @@ void Sweep::restart(size_t i, const Points& points) {
   if (points.size() != runs_[i].current.size() && !runs_[i].current.empty())
     throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
                           std::to_string(runs_[i].current.size()));
-  restart_run(runs_[i], frames_of(i).get(frame_), scale_[i].to_working(points));
+  restart_from(i, frames_of(i).get(frame_), points);
   corners_frame_[i] = -1;
 }
 
@@ -226,15 +233,16 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
   std::map<size_t, Points> followed_before;  // clip px, at `from`
   for (size_t i : following) {
     const auto parent = static_cast<size_t>(legs_[i].follow);
-    followed_before.try_emplace(parent, points(parent));
+    followed_before.try_emplace(parent, tracked_points(parent));
   }
   const auto step = [&](size_t i) {
     const auto [a, b] = frames.at(scale_[i]);
     const auto anchor = legs_[i].anchors.find(to);
     if (anchor != legs_[i].anchors.end()) {
-      restart_run(runs_[i], *b, scale_[i].to_working(anchor->second));
+      restart_from(i, *b, anchor->second);
       out[i] = TrackedFrame{to, anchor->second, 1.0, outside_image(anchor->second, clip_size_)};
     } else {
+      given_[i].clear();
       const auto g = legs_[i].guides.find(to);
       StepGuide guide;
       if (g != legs_[i].guides.end()) guide = {scale_[i].to_working(g->second.points), g->second.weight};
@@ -244,7 +252,7 @@ std::vector<std::optional<TrackedFrame>> Sweep::advance() {
         const int parent = legs_[i].follow;
         const Points& before = parent >= 0 ? followed_before.at(static_cast<size_t>(parent)) : legs_[i].carrier.at(from).points;
         const TrackedFrame& there = parent >= 0 ? *out[static_cast<size_t>(parent)] : legs_[i].carrier.at(to);
-        given = {scale_[i].to_working(carried_along(before, there.points, points(i))), there.confidence};
+        given = {scale_[i].to_working(carried_along(before, there.points, tracked_points(i))), there.confidence};
       }
       const bool own_motion = legs_[i].settings.predict_motion && !follows;
       out[i] = in_clip(scale_[i],

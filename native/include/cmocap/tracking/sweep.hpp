@@ -53,7 +53,9 @@ class Sweep {
   std::vector<std::optional<TrackedFrame>> advance();
   // Restarts leg `i` (which must be in the current frame) from `points` at the current frame.
   void restart(size_t i, const Points& points);
-  Points points(size_t i) const;  // leg i's contour where it is, clip pixels
+  // Leg i's contour where it is, clip pixels: as given where it restarted (a key, a correction: unrounded, and
+  // without what the restart grew) until it steps on.
+  Points points(size_t i) const;
   bool in_frame(size_t i) const;  // leg i is at the current frame
 
  private:
@@ -73,12 +75,17 @@ class Sweep {
   void pick_next_corners(size_t i, SharedFrame& frame);
   // Loads the frame after `to` (and its pyramids) into each scale's spare slot, if a leg goes on to it.
   void load_ahead(int to, int keep);
+  // Restarts leg i's run in `frame` from `points` (clip px), which points(i) gives back as they are until
+  // the run steps on (converting them to working px and back would round them).
+  void restart_from(size_t i, SharedFrame& frame, const Points& points);
+  Points tracked_points(size_t i) const;  // leg i's run where it is (what it steps on from), clip pixels
 
   int dir_, frame_, end_;
   cv::Size clip_size_;
   std::vector<Leg> legs_;
   std::vector<ContourRun> runs_;
   std::vector<WorkingScale> scale_;  // per leg
+  std::vector<Points> given_;        // per leg: the clip px points it last restarted from
   std::map<WorkingScale, SharedFrames> shared_;
   // Per leg: its motion corners and the frame they were picked in (-1: none; restarts forget them).
   std::vector<std::vector<cv::Point2f>> corners_;
