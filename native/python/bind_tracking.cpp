@@ -177,10 +177,11 @@ closed contours (GrabCut in a band, points assigned in order), then the snake (`
       .def(py::init<>())
       .def_readwrite("working_size", &TrackSettings::working_size,
                      "Longer side of the image the contour is tracked on, px: larger frames are scaled down to it "
-                     "and every px setting is in its pixels (0: the clip's own pixels). Default 960.")
+                     "and every px setting is in its pixels (0: none scaled down). Default 960.")
       .def_readwrite("min_working_size", &TrackSettings::min_working_size,
                      "Frames whose longer side is shorter are scaled up to it (bilinear) for the tracking, px (0: "
-                     "never). Default 0; 854 (the size the defaults were tuned at) measured better on small clips.")
+                     "never; their motion prediction works on their own pixels). Default 854, the size the "
+                     "defaults were tuned at.")
       .def_readwrite("max_spacing", &TrackSettings::max_spacing,
                      "The farthest apart neighbouring points are tracked, px: farther apart, points are added "
                      "between them for the tracking and the contour's own are returned (0: no limit). Default 0; 8 "

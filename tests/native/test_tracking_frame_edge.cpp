@@ -36,7 +36,12 @@ void expect_tracked_as_it_comes_in(cv::Size size, double r, double x0, double sp
   start = cmocap::resample_by_arc_length(start, true, 60);
 
   cmocap::InMemoryFrames provider(frames);
-  const auto tracked = cmocap::track_range(provider, 0, 10, start, {}, true, {});
+  // The clip's own pixels: its speeds are set against the search's reach there (scaled up to 854 px, the
+  // search reaches a fifth as far in the clip, and points near the edge lag 3-5 px for a frame or two:
+  // docs/benchmarks.md, "Small clips").
+  cmocap::TrackSettings own;
+  own.min_working_size = 0;
+  const auto tracked = cmocap::track_range(provider, 0, 10, start, {}, true, own);
   ASSERT_EQ(tracked.size(), 11u);
   for (const auto& f : tracked) {
     SCOPED_TRACE("frame " + std::to_string(f.frame));
@@ -84,4 +89,26 @@ TEST(TrackingFrameEdge, ADiscLeavingAcrossTheEdgeIsNotHeldBack) {
   int flagged = 0;
   for (const bool out : tracked.back().outside) flagged += out;
   EXPECT_GE(flagged, 5);
+}
+
+TEST(TrackingFrameEdge, AClipScaledUpHoldsTheStretchOnItsOwnEdge) {
+  // The slow disc above with the default settings: the 160 px clip is scaled up 5.3x, and its edge pixels'
+  // centres lie 2.2 px inside the working image's border. The stretch along the edge is held on the clip's
+  // edge (it followed the disc 5 px into it when held on the working image's), and the disc ends up whole.
+  const cv::Size size(160, 120);
+  const double r = 30.0;
+  const auto centre = [](int t) { return glm::dvec2(10.0 + 10.0 * t, 60.0); };
+  Points start = tracking_scenes::circle(centre(0), r, 80);
+  for (auto& p : start) p.x = std::max(p.x, 0.0);
+  start = cmocap::resample_by_arc_length(start, true, 60);
+  cmocap::InMemoryFrames provider(tracking_scenes::moving_disc_frames(size, r, centre, 11));
+  ASSERT_GT(cmocap::TrackSettings{}.min_working_size, 5 * size.width);
+  const auto tracked = cmocap::track_range(provider, 0, 10, start, {}, true, {});
+  int on_edge = 0;
+  for (const auto& p : tracked[1].points) {
+    EXPECT_LT(to_visible_outline(p, centre(1), r), 1.5);
+    on_edge += p.x < 1.0;
+  }
+  EXPECT_GE(on_edge, 3);
+  for (const auto& p : tracked.back().points) EXPECT_LT(std::abs(glm::distance(p, centre(10)) - r), 1.5);
 }

@@ -137,6 +137,7 @@ TEST(LocalColours, TrackingHoldsOnToTheLegWhereTheWholeObjectsColoursLoseIt) {
   const auto worst_at_end = [&](bool local) {
     cmocap::TrackSettings s;
     s.local_colours = local;
+    s.min_working_size = 0;  // the scene's own pixels, which its leg and bands were drawn for (not scaled up 5x)
     const auto tracked = cmocap::track_range(clip, 0, 5, truth, {}, true, s);
     Points expected = truth;
     for (auto& p : expected) p.x += 15.0;

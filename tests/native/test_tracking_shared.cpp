@@ -190,9 +190,12 @@ TEST(TrackingShared, ProgressCountsEveryContourFrameAndStoppingKeepsWhatIsFinal)
 
 TEST(TrackingShared, FrameTrackerAdvancesAsTrackRangeAndRestartsFromCorrections) {
   cmocap::InMemoryFrames frames(two_objects(8));
-  cmocap::TrackSettings fast;
+  // The clip's own pixels: scaled up, the colours a correction learns (blended with the start's) differ from
+  // the start's in their last bits, and tracking on from it is no longer exactly a new track from there.
+  cmocap::TrackSettings own, fast;
+  own.min_working_size = fast.min_working_size = 0;
   fast.segment = false;
-  const std::vector<cmocap::FrameTracker::Contour> contours{{square(0, 20), true, {}}, {tracking_scenes::circle({160, 120}, 35, 24), true, fast}};
+  const std::vector<cmocap::FrameTracker::Contour> contours{{square(0, 20), true, own}, {tracking_scenes::circle({160, 120}, 35, 24), true, fast}};
   cmocap::FrameTracker tracker(frames, 0, 6, contours);
   EXPECT_EQ(tracker.frame(), 0);
   EXPECT_EQ(tracker.size(), 2u);
@@ -218,7 +221,7 @@ TEST(TrackingShared, FrameTrackerAdvancesAsTrackRangeAndRestartsFromCorrections)
   EXPECT_EQ(corrected.points(0), square(3, 20));
   std::vector<cmocap::TrackedFrame> rest;
   while (!corrected.done()) rest.push_back(corrected.advance()[0]);
-  auto expected = cmocap::track_range(frames, 3, 6, square(3, 20), {}, true, {});
+  auto expected = cmocap::track_range(frames, 3, 6, square(3, 20), {}, true, own);
   expected.erase(expected.begin());
   expect_same(rest, expected);
 }

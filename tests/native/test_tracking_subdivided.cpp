@@ -29,9 +29,11 @@ double worst_off_the_circle(const cmocap::TrackedFrame& f) {
   return worst;
 }
 
+// In the scene's own pixels (max_spacing is in working px: scaled up, its contours would be subdivided more).
 cmocap::TrackSettings with_spacing(double px) {
   cmocap::TrackSettings s;
   s.max_spacing = px;
+  s.min_working_size = 0;
   return s;
 }
 

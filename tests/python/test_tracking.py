@@ -188,11 +188,12 @@ def test_small_frames_scaled_up_to_the_minimum_working_size_are_refined_on_the_s
     small = square_scene()
     large = [cv2.resize(f, (640, 480), interpolation=cv2.INTER_LINEAR) for f in small]
     s = cmocap.TrackSettings()
-    assert s.min_working_size == 0 and "px" in cmocap.TrackSettings.min_working_size.__doc__
+    assert s.min_working_size == 854 and "px" in cmocap.TrackSettings.min_working_size.__doc__
     s.min_working_size = 640
     s.predict_motion = False
     plain = cmocap.TrackSettings()
     plain.predict_motion = False
+    plain.min_working_size = 0  # the clip's own pixels
     pts_small, conf_small, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=s)
     pts_large, conf_large, _ = cmocap.track_contour(large, 0, (square_points(0) + 0.5) * 4.0 - 0.5, 5, settings=plain)
     np.testing.assert_allclose((pts_small + 0.5) * 4.0 - 0.5, pts_large, atol=1e-6)
@@ -203,6 +204,7 @@ def test_small_frames_scaled_up_to_the_minimum_working_size_are_refined_on_the_s
 
     motion_only = cmocap.TrackSettings()
     motion_only.segment = motion_only.snake = False
+    motion_only.min_working_size = 0
     pts_own, _, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=motion_only)
     motion_only.min_working_size = 640
     pts_up, _, _ = cmocap.track_contour(small, 0, square_points(0), 5, settings=motion_only)

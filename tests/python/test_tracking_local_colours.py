@@ -37,6 +37,7 @@ def test_the_leg_is_kept_only_with_local_colours():
     for local in (True, False):
         s = cmocap.TrackSettings()
         s.local_colours = local
+        s.min_working_size = 0  # the scene's own pixels, which its leg and bands were drawn for
         pts, _, _ = cmocap.track_contour([frame] * 4, 0, outline(), 3, settings=s)
         lowest[local] = pts[3][:, 1].max()
     assert abs(lowest[True] - 195.0) < 3.0

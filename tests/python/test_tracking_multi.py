@@ -62,12 +62,16 @@ def test_frame_tracker_gives_track_contour_frame_by_frame_and_takes_corrections(
     with pytest.raises(IndexError):
         tracker.advance()
 
-    corrected = cmocap.FrameTracker(frames, 0, 5, [dict(points=square_points(0))])
+    # In the clip's own pixels: scaled up, the colours a correction learns (blended with the start's) differ
+    # from the start's in their last bits, and tracking on from it is no longer exactly a new track from there.
+    own = cmocap.TrackSettings()
+    own.min_working_size = 0
+    corrected = cmocap.FrameTracker(frames, 0, 5, [dict(points=square_points(0), settings=own)])
     corrected.advance()
     corrected.set_points(0, square_points(1))
     np.testing.assert_array_equal(corrected.points(0), square_points(1))
     rest = [corrected.advance()[0][0] for _ in range(4)]
-    restarted = alone(frames, dict(points=square_points(1), start_frame=1, end_frame=5))
+    restarted = alone(frames, dict(points=square_points(1), start_frame=1, end_frame=5, settings=own))
     np.testing.assert_array_equal(np.array(rest), restarted[0][1:])
 
 

@@ -48,7 +48,7 @@ def main():
     frames = cmocap.InMemoryFrames(edge_frames())
     start = np.array([[EDGE - 0.5, 40.0 + 10.0 * i] for i in range(9)])
     factor = 854 / SIZE[0]
-    runs = (("own pixels", []), ("scaled up to 854", ["min_working_size=854"]),
+    runs = (("own pixels", ["min_working_size=0"]), ("scaled up to 854", ["min_working_size=854"]),
             (f"scaled up, lk_window {round(11 * factor)}", ["min_working_size=854", f"lk_window={round(11 * factor)}"]),
             ("scaled up, lk_window 31", ["min_working_size=854", "lk_window=31"]),
             (f"scaled up, feature_band {round(15 * factor)}", ["min_working_size=854", f"feature_band={round(15 * factor)}"]))

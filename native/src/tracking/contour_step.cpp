@@ -31,11 +31,10 @@ constexpr float kNotSurroundings = 1.0f;
 
 // Whether the object may still cross the frame's edge at `p`, a place on it: most of the frame's pixels near
 // it are not clearly the surroundings' by `colours`.
-bool object_at_edge(const cv::Mat& bgr, glm::dvec2 p, const LogRatioTable& colours) {
+bool object_at_edge(const cv::Mat& bgr, glm::dvec2 p, const LogRatioTable& colours, int reach) {
   const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, bgr.cols - 1);
   const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, bgr.rows - 1);
-  const cv::Rect near = cv::Rect(x - kEdgeReach, y - kEdgeReach, 2 * kEdgeReach + 1, 2 * kEdgeReach + 1) &
-                        cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect near = cv::Rect(x - reach, y - reach, 2 * reach + 1, 2 * reach + 1) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   int object = 0;
   for (int v = near.y; v < near.y + near.height; ++v)
     for (int u = near.x; u < near.x + near.width; ++u) object += colours.at(bgr.at<cv::Vec3b>(v, u)) < kNotSurroundings;
@@ -47,18 +46,29 @@ bool object_at_edge(const cv::Mat& bgr, glm::dvec2 p, const LogRatioTable& colou
 // coming in across the edge. While the frame's pixels there are not clearly the surroundings', its predicted
 // place in `guess` stays on that edge (moving along it with the object), and the refinement takes it from
 // there. Points that the motion takes out of the frame keep their place (the object leaving it).
-void keep_on_edge(Points& guess, const Points& before, const cv::Mat& bgr, const LogRatioTable& colours) {
+void keep_on_edge(Points& guess, const Points& before, const SharedFrame& frame, const LogRatioTable& colours) {
   if (colours.empty() || guess.size() != before.size()) return;
-  const double right = bgr.cols - 1.0, bottom = bgr.rows - 1.0;
+  const cv::Mat& bgr = frame.bgr();
+  // The clip's outermost pixel centres in working px (a clip scaled up has them inside the working image's
+  // outermost pixels), and the band within kOnEdge px of them (px of the clip or the working image, whichever
+  // are larger).
+  const WorkingScale& scale = frame.scale();
+  const glm::dvec2 first = scale.to_working(glm::dvec2(0.0)),
+                   last = scale.to_working(glm::dvec2(std::round(scale.size.width / scale.sx) - 1.0,
+                                                      std::round(scale.size.height / scale.sy) - 1.0));
+  const double left = std::max(0.0, first.x), top = std::max(0.0, first.y);
+  const double right = std::min(bgr.cols - 1.0, last.x), bottom = std::min(bgr.rows - 1.0, last.y);
+  const double band_x = kOnEdge * std::max(1.0, scale.sx), band_y = kOnEdge * std::max(1.0, scale.sy);
+  const int reach = static_cast<int>(std::lround(kEdgeReach * std::max({1.0, scale.sx, scale.sy})));
   for (size_t i = 0; i < guess.size(); ++i) {
     const glm::dvec2 b = before[i];
-    if (b.x < -0.5 || b.y < -0.5 || b.x > right + 0.5 || b.y > bottom + 0.5) continue;
+    if (b.x < -0.5 || b.y < -0.5 || b.x > bgr.cols - 0.5 || b.y > bgr.rows - 0.5) continue;
     glm::dvec2 kept = guess[i];
-    if (b.x < kOnEdge) kept.x = std::min(kept.x, 0.0);
-    if (b.x > right - kOnEdge) kept.x = std::max(kept.x, right);
-    if (b.y < kOnEdge) kept.y = std::min(kept.y, 0.0);
-    if (b.y > bottom - kOnEdge) kept.y = std::max(kept.y, bottom);
-    if (kept != guess[i] && object_at_edge(bgr, kept, colours)) guess[i] = kept;
+    if (b.x < left + band_x) kept.x = std::min(kept.x, left);
+    if (b.x > right - band_x) kept.x = std::max(kept.x, right);
+    if (b.y < top + band_y) kept.y = std::min(kept.y, top);
+    if (b.y > bottom - band_y) kept.y = std::max(kept.y, bottom);
+    if (kept != guess[i] && object_at_edge(bgr, kept, colours, reach)) guess[i] = kept;
   }
 }
 
@@ -132,7 +142,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     if (follows_brightness(closed, s)) run.gain = (run.gain * to.gain_from(from)).clamped(0.25, 4.0);
     const Gains gain = run.gain.farthest_from_one() > kGainTolerance ? run.gain : Gains();
     if (gain != Gains()) adjusted = run.model.object_ratio, adjusted.set_gain(gain), object_ratio = &adjusted;
-    if (!given) keep_on_edge(guess, at_from, to.bgr(), *object_ratio);  // where the frame cuts the object off
+    if (!given) keep_on_edge(guess, at_from, to, *object_ratio);  // where the frame cuts the object off
     const Refinement r = refine_by_segmentation(to.bgr(), guess, run.model, s, gain);
     agreement = r.ok ? r.agreement : 0.0;
     if (r.ok) guess = r.points;

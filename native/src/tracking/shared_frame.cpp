@@ -43,6 +43,7 @@ void SharedFrame::load(FrameProvider& frames, int index, const WorkingScale& sca
   const bool scaled_up = scale.sx > 1.0 || scale.sy > 1.0;
   motion_grey_ = scaled_up ? frames.grey(index) : grey_;
   motion_scale_ = scaled_up ? scale : WorkingScale{grey_.size()};
+  scale_ = scale.size.empty() ? WorkingScale{grey_.size()} : scale;
   index_ = index;
 }
 

@@ -44,16 +44,17 @@ struct SnakeSettings {
 // What is done per frame: motion prediction, appearance refinement (closed contours), then the snake.
 struct TrackSettings {
   // The longer side of the image the contour is tracked on, px: larger frames are scaled down to it (by area
-  // averaging), smaller ones are used as they are; 0 always uses the clip's own pixels. Every px setting
+  // averaging), smaller ones are used as they are down to min_working_size; 0 scales nothing down (with
+  // min_working_size 0 too: always the clip's own pixels). Every px setting
   // below is in pixels of that image, so they mean the same share of the subject at any resolution (the
   // defaults were tuned at 854x480); it also bounds the per-pixel work. Results come in clip pixels.
   int working_size = 960;
   // Frames whose longer side is shorter than this are scaled up to it (bilinear) for the tracking, px (0:
-  // never): the px settings then mean the share of the subject they were tuned for in a small clip too. With
-  // 854 (the size the defaults were tuned at), DAVIS resampled to 214 x 120 px scores 0.842 / 0.855 against
-  // 0.757 / 0.775 (docs/benchmarks.md, "Small clips"). Default 0: scaled up 5x, the tests' small synthetic
-  // scenes track differently (an open contour on an edge creeps), which is not yet studied.
-  int min_working_size = 0;
+  // never): the px settings then mean the share of the subject they were tuned for in a small clip too (the
+  // motion prediction's mean the clip's own pixels: it works on them, SharedFrame::motion_grey). With 854
+  // (the size the defaults were tuned at), DAVIS resampled to 214 x 120 px scores 0.839 / 0.853 against
+  // 0.757 / 0.775 in its own pixels (docs/benchmarks.md, "Small clips").
+  int min_working_size = 854;
   // The farthest apart two neighbouring points are tracked, px (0: no limit): where a contour's own points
   // are farther apart, points are added between them for the tracking (the same for its keys) and its own
   // are returned. A contour drawn with a few points then follows the boundary between them too; 8 measured

@@ -65,6 +65,7 @@ class SharedFrame {
   // window in working px would see too little of the clip's detail to pin the motion along an edge:
   // docs/benchmarks.md, "Small clips"), else the working grey itself (identity).
   const cv::Mat& motion_grey() const { return motion_grey_; }
+  const WorkingScale& scale() const { return scale_; }  // from the clip's pixels to the working image's
   const WorkingScale& motion_scale() const { return motion_scale_; }
 
   // The LK pyramid (cv::buildOpticalFlowPyramid, with derivatives) of the motion grey for a window side (px)
@@ -88,7 +89,7 @@ class SharedFrame {
   };
   int index_ = -1;
   cv::Mat bgr_, grey_, motion_grey_;
-  WorkingScale motion_scale_;
+  WorkingScale scale_, motion_scale_;
   cv::Mat scaled_bgr_, scaled_grey_;  // own buffers of the scaled-down frame, reused
   std::mutex mutex_;
   std::map<std::pair<int, int>, Pyramid> pyramids_;
