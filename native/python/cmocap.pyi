@@ -328,7 +328,7 @@ class SnakeSettings:
 class TrackSettings:
     """Per-contour tracking settings (see docs/api.md, Tracking)."""
     working_size: int            # px (longer side tracked on; px settings are its pixels; 0: clip's), default 960
-    min_working_size: int        # px (shorter clips are scaled up to it, motion on their own pixels; 0: never), default 854
+    min_working_size: int        # px (shorter clips scaled up to it, motion on their own px; 0: never), default 854
     max_spacing: float           # px, default 0 (no limit; 8: points added between farther ones for the tracking)
     predict_motion: bool         # default True
     lk_window: int               # px, default 11

@@ -179,7 +179,7 @@ def test_large_frames_are_tracked_at_the_working_size_and_answered_in_clip_pixel
     assert not outside.any()
 
 
-def test_small_frames_scaled_up_to_the_minimum_working_size_are_refined_on_the_scaled_image_and_move_by_their_own_pixels():
+def test_small_frames_scaled_up_are_refined_on_the_scaled_image_and_move_by_their_own_pixels():
     # A 160x120 scene with min_working_size 640 (scaled up 4x, bilinear, inside the tracker). Two ways to the
     # same result each: the refinement (motion prediction off) works on the same image as the scene scaled up
     # 4x beforehand and tracked as it is; the motion prediction (alone) works on the scene's own pixels, as

@@ -34,7 +34,8 @@ constexpr float kNotSurroundings = 1.0f;
 bool object_at_edge(const cv::Mat& bgr, glm::dvec2 p, const LogRatioTable& colours, int reach) {
   const int x = std::clamp(static_cast<int>(std::lround(p.x)), 0, bgr.cols - 1);
   const int y = std::clamp(static_cast<int>(std::lround(p.y)), 0, bgr.rows - 1);
-  const cv::Rect near = cv::Rect(x - reach, y - reach, 2 * reach + 1, 2 * reach + 1) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect near =
+      cv::Rect(x - reach, y - reach, 2 * reach + 1, 2 * reach + 1) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   int object = 0;
   for (int v = near.y; v < near.y + near.height; ++v)
     for (int u = near.x; u < near.x + near.width; ++u) object += colours.at(bgr.at<cv::Vec3b>(v, u)) < kNotSurroundings;
@@ -50,8 +51,8 @@ void keep_on_edge(Points& guess, const Points& before, const SharedFrame& frame,
   if (colours.empty() || guess.size() != before.size()) return;
   const cv::Mat& bgr = frame.bgr();
   // The clip's outermost pixel centres in working px (a clip scaled up has them inside the working image's
-  // outermost pixels), and the band within kOnEdge px of them (px of the clip or the working image, whichever
-  // are larger).
+  // outermost pixels; the clip's size is the working size over the factor), the band within kOnEdge px of
+  // them and the colours' reach (px of the clip or of the working image, whichever are larger).
   const WorkingScale& scale = frame.scale();
   const glm::dvec2 first = scale.to_working(glm::dvec2(0.0)),
                    last = scale.to_working(glm::dvec2(std::round(scale.size.width / scale.sx) - 1.0,

@@ -54,8 +54,8 @@ double fb_error(const CornerFlow& flow, cv::Point2f corner) {
 }
 
 // The contour's shift from `from` to `to` (`points` and the shift in motion px) found by matching its inside
-// (shrunk 4x) over a window reaching settings.coarse_match_reach px each way: where LK from rest finds too little, the motion went beyond its
-// pyramid's reach.
+// (shrunk 4x) over a window reaching settings.coarse_match_reach px each way: where LK from rest finds too
+// little, the motion went beyond its pyramid's reach.
 cv::Point coarse_shift(SharedFrame& from, SharedFrame& to, const Points& points, bool closed, const TrackSettings& s) {
   constexpr int kShrink = 4;
   const int reach = s.coarse_match_reach;
@@ -87,7 +87,8 @@ Points apply_motion(const cv::Mat& h, const Points& points) {
   return out;
 }
 
-std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& working_points, bool closed, const TrackSettings& s) {
+std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& working_points, bool closed,
+                                        const TrackSettings& s) {
   const Points points = from.motion_scale().to_clip(working_points);
   auto [roi, mask] = corner_region(points, closed, s, from.motion_grey().size());
   if (roi.empty()) return {};
@@ -231,7 +232,9 @@ MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& 
   if (scale.identity()) return est;
   est.points = scale.to_working(est.points);
   if (!est.global.empty()) {
-    const cv::Mat t = (cv::Mat_<double>(3, 3) << scale.sx, 0, 0.5 * scale.sx - 0.5, 0, scale.sy, 0.5 * scale.sy - 0.5, 0, 0, 1);
+    // x_working = sx (x + 0.5) - 0.5, as WorkingScale::to_working.
+    const cv::Mat t =
+        (cv::Mat_<double>(3, 3) << scale.sx, 0, 0.5 * scale.sx - 0.5, 0, scale.sy, 0.5 * scale.sy - 0.5, 0, 0, 1);
     est.global = t * est.global * t.inv();
   }
   return est;

@@ -32,14 +32,14 @@ std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& points,
 // that call, on a thread that would otherwise wait).
 void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, const TrackSettings& settings);
 
-// LK forward from `from` to `to` and back of each corner (motion grey px), through the frames' shared cache: a corner already
-// tracked between these frames with these LK settings (by another contour) is not tracked again.
+// LK forward from `from` to `to` and back of each corner (motion grey px), through the frames' shared cache: a
+// corner already tracked between these frames with these LK settings (by another contour) is not tracked again.
 std::vector<CornerFlow> track_corners(SharedFrame& from, SharedFrame& to, const std::vector<cv::Point2f>& corners,
                                       const TrackSettings& settings, cv::Point guess = {});
 
 // Predicts where `points` (at frame `from`, working px) are in frame `to` (the points and the global motion in
-// working px; worked out in the frames' motion grey, SharedFrame::motion_grey), using (and filling) the frames' shared
-// pyramids, corner map and corner flows; `corners`, when given, are motion_corners(from, points, ...)
+// working px, worked out on the frames' motion grey, SharedFrame::motion_grey), using (and filling) the frames'
+// shared pyramids, corner map and corner flows; `corners`, when given, are motion_corners(from, points, ...)
 // computed beforehand. With no usable corners the contour is returned unchanged (tracked == 0).
 MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& points, bool closed,
                               const TrackSettings& settings, const std::vector<cv::Point2f>* corners = nullptr);
