@@ -24,6 +24,13 @@ double to_visible_outline(glm::dvec2 p, glm::dvec2 c, double r) {
   return best;
 }
 
+// The 60-point outline of what is in the image (x >= 0) of the disc at c, radius r.
+Points visible_outline(glm::dvec2 c, double r) {
+  Points start = tracking_scenes::circle(c, r, 80);
+  for (auto& p : start) p.x = std::max(p.x, 0.0);
+  return cmocap::resample_by_arc_length(start, true, 60);
+}
+
 // Tracks a textured disc (radius r, centre (x0 + speed t, y) at frame t, t = 0..10) coming in across the
 // left edge of an image of `size`, from the outline of what is in at frame 0, and checks every frame's points
 // against the outline of what is in then; at the end the contour holds the whole disc.
@@ -31,9 +38,7 @@ void expect_tracked_as_it_comes_in(cv::Size size, double r, double x0, double sp
   const double y = 0.5 * size.height;
   const auto centre = [&](int t) { return glm::dvec2(x0 + speed * t, y); };
   const std::vector<cv::Mat> frames = tracking_scenes::moving_disc_frames(size, r, centre, 11);
-  Points start = tracking_scenes::circle(centre(0), r, 80);
-  for (auto& p : start) p.x = std::max(p.x, 0.0);
-  start = cmocap::resample_by_arc_length(start, true, 60);
+  const Points start = visible_outline(centre(0), r);
 
   cmocap::InMemoryFrames provider(frames);
   // The clip's own pixels: its speeds are set against the search's reach there (scaled up to 854 px, the
@@ -98,9 +103,7 @@ TEST(TrackingFrameEdge, AClipScaledUpHoldsTheStretchOnItsOwnEdge) {
   const cv::Size size(160, 120);
   const double r = 30.0;
   const auto centre = [](int t) { return glm::dvec2(10.0 + 10.0 * t, 60.0); };
-  Points start = tracking_scenes::circle(centre(0), r, 80);
-  for (auto& p : start) p.x = std::max(p.x, 0.0);
-  start = cmocap::resample_by_arc_length(start, true, 60);
+  const Points start = visible_outline(centre(0), r);
   cmocap::InMemoryFrames provider(tracking_scenes::moving_disc_frames(size, r, centre, 11));
   ASSERT_GT(cmocap::TrackSettings{}.min_working_size, 5 * size.width);
   const auto tracked = cmocap::track_range(provider, 0, 10, start, {}, true, {});

@@ -79,6 +79,16 @@ cv::Point coarse_shift(SharedFrame& from, SharedFrame& to, const Points& points,
   return at - roi.tl();
 }
 
+// motion_corners of `points` in the motion grey's pixels.
+std::vector<cv::Point2f> motion_corners_px(SharedFrame& from, const Points& points, bool closed, const TrackSettings& s) {
+  auto [roi, mask] = corner_region(points, closed, s, from.motion_grey().size());
+  if (roi.empty()) return {};
+  // 2 px in from the outline (a round-capped line over it: the cost of the outline, not of the region).
+  if (closed) cv::polylines(mask, std::vector<std::vector<cv::Point>>{integer_polyline(points, roi.tl())}, true, 0, 5);
+  // Shi-Tomasi corners (5 px blocks, quality 0.005 of the best, 4 px apart) from the frame's shared map.
+  return select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
+}
+
 }  // namespace
 
 Points apply_motion(const cv::Mat& h, const Points& points) {
@@ -89,13 +99,7 @@ Points apply_motion(const cv::Mat& h, const Points& points) {
 
 std::vector<cv::Point2f> motion_corners(SharedFrame& from, const Points& working_points, bool closed,
                                         const TrackSettings& s) {
-  const Points points = from.motion_scale().to_clip(working_points);
-  auto [roi, mask] = corner_region(points, closed, s, from.motion_grey().size());
-  if (roi.empty()) return {};
-  // 2 px in from the outline (a round-capped line over it: the cost of the outline, not of the region).
-  if (closed) cv::polylines(mask, std::vector<std::vector<cv::Point>>{integer_polyline(points, roi.tl())}, true, 0, 5);
-  // Shi-Tomasi corners (5 px blocks, quality 0.005 of the best, 4 px apart) from the frame's shared map.
-  return select_corners(from.corner_map(5), roi, mask, s.max_corners, 0.005, 4.0);
+  return motion_corners_px(from, from.motion_scale().to_clip(working_points), closed, s);
 }
 
 void warm_motion_corners(SharedFrame& frame, const Points& points, bool closed, const TrackSettings& s) {
@@ -225,10 +229,11 @@ MotionEstimate predict_motion_px(SharedFrame& from, SharedFrame& to, const Point
 
 MotionEstimate predict_motion(SharedFrame& from, SharedFrame& to, const Points& working_points, bool closed,
                               const TrackSettings& s, const std::vector<cv::Point2f>* chosen) {
-  MotionEstimate est = predict_motion_px(from, to, from.motion_scale().to_clip(working_points), closed, s,
-                                         chosen ? *chosen : motion_corners(from, working_points, closed, s));
-  // Back from the motion grey's pixels to the working image's.
   const WorkingScale& scale = from.motion_scale();
+  const Points points = scale.to_clip(working_points);
+  MotionEstimate est =
+      predict_motion_px(from, to, points, closed, s, chosen ? *chosen : motion_corners_px(from, points, closed, s));
+  // Back from the motion grey's pixels to the working image's.
   if (scale.identity()) return est;
   est.points = scale.to_working(est.points);
   if (!est.global.empty()) {
