@@ -187,6 +187,10 @@ def test_track_reports_file_and_range_problems(moving_square, tmp_path, capsys):
     assert "end frame 9 is outside the clip's frames 0..5" in capsys.readouterr().err
     assert track("--contour", "tail") == 1
     assert "has no contour named tail" in capsys.readouterr().err
+    bad_setting = tmp_path / "bad_setting.json"
+    cf.save(cf.ContourFile([cf.Contour("body", True, {"search_range": -4.0}, keys={0: SQUARE})]), bad_setting)
+    assert track(contours=bad_setting) == 1
+    assert "settings.search_range must be between 0 and 4096 (got -4)" in capsys.readouterr().err
     assert not (tmp_path / "out.json").exists()  # nothing written when anything failed
 
 

@@ -266,3 +266,26 @@ def test_bad_input_raises_the_documented_errors():
         cmocap.track_contour(frames, 0, p, 1, keys=[p])
     with pytest.raises(ValueError, match="previous contour has"):
         cmocap.track_step(frames, 0, 1, p, previous=p[:5])
+
+
+def test_settings_outside_their_range_are_refused_by_name_before_tracking():
+    frames = square_scene(3)
+    p = square_points(0)
+    bad = cmocap.TrackSettings()
+    bad.lk_window = -5  # OpenCV's LK asserted on it inside the first step
+    message = r"settings\.lk_window must be between 3 and 255 \(got -5\)"
+    with pytest.raises(ValueError, match=message):
+        cmocap.track_contour(frames, 0, p, 2, settings=bad)
+    with pytest.raises(ValueError, match=message):
+        cmocap.track_step(frames, 0, 1, p, settings=bad)
+    with pytest.raises(ValueError, match="contour 1: " + message):
+        cmocap.track_contours(frames, [dict(points=p, start_frame=0, end_frame=2),
+                                       dict(points=p, start_frame=0, end_frame=2, settings=bad)])
+    with pytest.raises(ValueError, match=message):
+        cmocap.FrameTracker(frames, 0, 2, [dict(points=p, settings=bad)])
+    snake = cmocap.TrackSettings().snake_settings
+    snake.step = float("nan")  # was reported as "point 0 is not finite"
+    nan_step = cmocap.TrackSettings()
+    nan_step.snake_settings = snake
+    with pytest.raises(ValueError, match=r"settings\.snake_settings\.step must be above 0"):
+        cmocap.track_contour(frames, 0, p, 2, settings=nan_step)

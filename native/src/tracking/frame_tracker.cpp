@@ -24,6 +24,7 @@ void check_contour(const FrameProvider& frames, const ContourTrack& c, const std
   check_frame(frames, c.start, prefix + "start");
   check_frame(frames, c.end, prefix + "end");
   validate_contour(c.points, c.closed, (prefix + "contour").c_str());
+  validate_settings(c.settings, prefix + "settings.");
   const int dir = direction(c);
   for (const auto& [frame, key] : c.keys) {
     check_frame(frames, frame, prefix + "key");
@@ -190,6 +191,7 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
   std::vector<Leg> legs;
   for (size_t i = 0; i < contours.size(); ++i) {
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
+    validate_settings(contours[i].settings, "contour " + std::to_string(i) + ": settings.");
     check_follow(contours, i, contours[i].follow);
     subdivisions_.push_back(
         tracking_subdivision({&contours[i].points}, contours[i].closed, contours[i].settings, frame_size_));

@@ -165,6 +165,7 @@ void SnakeSystem::internal_times(const std::vector<double>& x, const std::vector
 
 Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const SnakeSettings& s) {
   validate_contour(points, closed, "snake");
+  validate_snake_settings(s, "snake: settings.");
   const TiledMap edges(grey, 3, edge_map_margin(s.edge_sigma), [&s](const cv::Mat& padded, cv::Rect inner, cv::Mat& out) {
     compute_edge_tile(padded, inner, s.edge_sigma, s.edge_contrast, out);
   });
@@ -174,6 +175,7 @@ Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const
 Points relax_snake(const Points& points, bool closed, const TiledMap& edges, const SnakeSettings& s,
                    const SnakeSystem& system) {
   validate_contour(points, closed, "snake");
+  validate_snake_settings(s, "snake: settings.");
   const int n = static_cast<int>(points.size());
   if (!system.fits(n, closed)) throw InvalidArgument("snake: the system was made for another contour");
   if (edges.channels() != 3) throw InvalidArgument("snake: the edge map must have 3 channels (compute_edge_tile's)");

@@ -54,6 +54,7 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
       throw OutOfRange(std::string(what) + " frame " + std::to_string(index) + " is outside the clip's frames 0.." +
                        std::to_string(frames.frame_count() - 1));
   validate_contour(at_from, closed, "contour");
+  validate_settings(settings);
   if (!before.empty()) {
     validate_contour(before, closed, "previous contour");
     if (before.size() != at_from.size())

@@ -2,6 +2,8 @@
 // Per-contour tracking settings. Every field has a unit and a default that works on real footage
 // (tuned on DAVIS horsejump-high at 854x480, but expressed in general terms, not for that clip).
 
+#include <string>
+
 #include <glm/vec2.hpp>
 
 namespace cmocap {
@@ -190,5 +192,11 @@ struct TrackSettings {
   bool snake = true;
   SnakeSettings snake_settings;
 };
+
+// Throw InvalidArgument naming the first field outside what it can be (NaN, a negative size, a share above
+// 1, a value that would overflow a raster), `what` before its name (e.g. "contour 2: settings."). Every
+// tracking entry point checks its settings before any work.
+void validate_settings(const TrackSettings& settings, const std::string& what = "settings.");
+void validate_snake_settings(const SnakeSettings& settings, const std::string& what = "snake_settings.");
 
 }  // namespace cmocap
