@@ -108,6 +108,19 @@ TEST(BoundarySearch, PullsAShiftedAndMisshapenPredictionOntoTheDisc) {
   EXPECT_LE(r.agreement, 1.0);
 }
 
+TEST(BoundarySearch, AContourOfMorePointsThanOpenCVsRemapTakesAtOnceIsSearchedWhole) {
+  // cv::remap takes maps of fewer than 32 767 rows, and the search samples a row per point: a mask's outline
+  // of a 4K frame can have more. 33 000 points 3 px inside the disc come out on its edge.
+  const cv::Mat image = disc_image();
+  cmocap::TrackSettings s;
+  const cmocap::ColourModel model = cmocap::learn_boundary_colours(image, ellipse(kCentre, kRadius, kRadius, 80), s);
+  const Points predicted = ellipse(kCentre, kRadius - 3.0, kRadius - 3.0, 33000);
+  const cmocap::BoundarySearch r = cmocap::search_boundary(image, predicted, model, s);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.points.size(), predicted.size());
+  EXPECT_LT(worst_radial_error(r.points, kCentre), 1.5);
+}
+
 TEST(BoundarySearch, KeepsACorrectPredictionWithinTheSegmentTolerance) {
   const cv::Mat image = disc_image();
   cmocap::TrackSettings s;

@@ -126,7 +126,44 @@ struct Chain {
   }
 };
 
+// Above this many point-sample pairs the rotations are tried in a subsample's order (about 1 000 points).
+constexpr double kOrderedRotations = 4.0e6;
+// Points in the subsample that orders them.
+constexpr int kRankingPoints = 64;
+
 }  // namespace
+
+long best_rotation(const Points& predicted, const Points& samples, const std::vector<long>& offsets) {
+  const long m = static_cast<long>(samples.size());
+  const size_t n = predicted.size();
+  // The sum for rotation k over the points i = 0, step, 2 step, ..., stopped once `going_on` says no.
+  const auto sum = [&](long k, size_t step, const auto& going_on) {
+    double cost = 0.0;
+    for (size_t i = 0; i < n && going_on(cost); i += step) {
+      const long j = k + offsets[i];  // in [0, 2m): one subtraction, not a modulo, wraps it
+      const glm::dvec2 d = predicted[i] - samples[static_cast<size_t>(j >= m ? j - m : j)];
+      cost += glm::dot(d, d);
+    }
+    return cost;
+  };
+  std::vector<long> order(static_cast<size_t>(std::max(0L, m)));
+  for (long k = 0; k < m; ++k) order[static_cast<size_t>(k)] = k;
+  if (static_cast<double>(n) * static_cast<double>(m) > kOrderedRotations) {
+    const size_t step = std::max<size_t>(1, n / kRankingPoints);
+    std::vector<double> rough(order.size());
+    for (long k = 0; k < m; ++k) rough[static_cast<size_t>(k)] = sum(k, step, [](double) { return true; });
+    std::stable_sort(order.begin(), order.end(), [&](long a, long c) { return rough[static_cast<size_t>(a)] < rough[static_cast<size_t>(c)]; });
+  }
+  // A k wins with a lower sum, or an equal one and a lower k: so the visiting order does not change which.
+  long shift = 0;
+  double best = kInf;
+  for (const long k : order) {
+    const auto better = [&](double cost) { return cost < best || (cost == best && k < shift); };
+    const double cost = sum(k, 1, better);
+    if (better(cost)) best = cost, shift = k;
+  }
+  return shift;
+}
 
 Points assign_in_order(const Points& predicted, const Points& boundary, double spacing_weight, double even_spacing,
                        int max_window) {
@@ -145,17 +182,7 @@ Points assign_in_order(const Points& predicted, const Points& boundary, double s
   // The rotation of that reference spacing that fits best centres each point's search window.
   Chain chain{predicted, b, std::vector<long>(static_cast<size_t>(n)), 0, spacing_weight, std::clamp(even_spacing, 0.0, 1.0),
               arc_length(b, true) / n, 1, 0, {}};
-  long shift = 0;
-  double best = kInf;
-  for (long k = 0; k < m; ++k) {
-    double cost = 0.0;
-    for (int i = 0; i < n && cost < best; ++i) {
-      const long j = k + ref[i];  // in [0, 2m): one subtraction, not a modulo, wraps it
-      const glm::dvec2 d = predicted[static_cast<size_t>(i)] - b[static_cast<size_t>(j >= m ? j - m : j)];
-      cost += glm::dot(d, d);
-    }
-    if (cost < best) best = cost, shift = k;
-  }
+  const long shift = best_rotation(predicted, b, ref);
   const int w = std::clamp(m / 8, 4, std::max(4, max_window));
   chain.width = 2 * w + 1;
   for (int i = 0; i < n; ++i) chain.base[i] = shift + ref[i] - w;

@@ -157,6 +157,19 @@ cv::Mat sample_parts(const PartTables& parts, const cv::Mat& image, const cv::Ma
   return q;
 }
 
+// cv::remap (bilinear, replicated border) in bands of rows: OpenCV's takes maps of fewer than SHRT_MAX rows,
+// and here a row is a point (a mask's outline of a 4K frame can have more).
+cv::Mat remap_rows(const cv::Mat& image, const cv::Mat& map_x, const cv::Mat& map_y) {
+  constexpr int kBand = 16384;
+  cv::Mat out(map_x.size(), image.type());
+  for (int r = 0; r < map_x.rows; r += kBand) {
+    const cv::Range rows(r, std::min(map_x.rows, r + kBand));
+    cv::Mat band = out.rowRange(rows);
+    cv::remap(image, band, map_x.rowRange(rows), map_y.rowRange(rows), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  }
+  return out;
+}
+
 // `points` when no two of its edges cross, else untangled (loops would turn the normals inside out).
 Points untangled(const Points& points, const TrackSettings& s) {
   return is_simple(points) ? points : untangle_contour(points, s.spacing_weight, s.even_spacing);
@@ -208,10 +221,8 @@ BoundarySearch search_once(const cv::Mat& bgr, const Points& predicted, const Pa
   if (s.search_depth > 0.0) limit_to_region(q, map_x, map_y, contour_region_mask(prior, true, 0.0, box), range);
   // Colours smoothed over about a px (binomial 1-2-1 across and along the normal) before differencing, as a
   // Gaussian blur of the frame would, at the cost of the samples only.
-  cv::Mat centre, left, right, sides, colour;
-  cv::remap(image, centre, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  cv::remap(image, left, side_x[0], side_y[0], cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  cv::remap(image, right, side_x[1], side_y[1], cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  cv::Mat centre = remap_rows(image, map_x, map_y), sides, colour;
+  const cv::Mat left = remap_rows(image, side_x[0], side_y[0]), right = remap_rows(image, side_x[1], side_y[1]);
   centre.convertTo(centre, CV_32FC3, 0.5);
   cv::add(left, right, sides, cv::noArray(), CV_32FC3);
   const cv::Mat across = centre + 0.25 * sides;
