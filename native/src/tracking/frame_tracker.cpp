@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cmocap/core/errors.hpp"
+#include "cmocap/tracking/key_direction.hpp"
 #include "cmocap/tracking/sweep.hpp"
 
 namespace cmocap {
@@ -281,8 +282,18 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
     check_follow(contours, k, contours[k].follow);
   }
-  // Tracked with points added between those too far apart; returned with the contours' own.
+  // Keys drawn the other way round put back in the contour's direction, each against the one before it in the
+  // tracking direction; then tracked with points added between those too far apart, and returned with the
+  // contours' own.
   std::vector<ContourTrack> subdivided = contours;
+  for (ContourTrack& c : subdivided) {
+    const Points* before = &c.points;
+    const auto redirect = [&](Points& key) { key = directed_like(key, *before, c.closed), before = &key; };
+    if (direction(c) > 0)
+      for (auto it = c.keys.begin(); it != c.keys.end(); ++it) redirect(it->second);
+    else
+      for (auto it = c.keys.rbegin(); it != c.keys.rend(); ++it) redirect(it->second);
+  }
   std::vector<Subdivision> subs;
   for (ContourTrack& c : subdivided) {
     std::vector<const Points*> versions{&c.points};
