@@ -57,8 +57,8 @@ void validate_snake_settings(const SnakeSettings& s, const std::string& what) {
   c.within("edge_weight", s.edge_weight, 0.0, kMaxWeight);
   c.within("edge_sigma", s.edge_sigma, 0.0, 64.0);  // the edge tiles' margin is 4 sigma
   c.positive("edge_contrast", s.edge_contrast, kMaxWeight);
-  c.within("gvf_mu", s.gvf_mu, 0.0, 0.25);  // the diffusion is unstable above
-  c.within("gvf_iterations", s.gvf_iterations, 0.0, kMaxCount);
+  c.positive("gvf_mu", s.gvf_mu, 0.25);  // as gradient_vector_flow takes them: unstable above
+  c.within("gvf_iterations", s.gvf_iterations, 0.0, 10000.0);
   c.finite("gravity.x", s.gravity.x);
   c.finite("gravity.y", s.gravity.y);
   c.within("gravity.x", std::abs(s.gravity.x), 0.0, kMaxPx);
