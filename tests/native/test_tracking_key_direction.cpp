@@ -9,6 +9,7 @@
 
 #include "cmocap/contours/contour.hpp"
 #include "cmocap/images/frames.hpp"
+#include "cmocap/tracking/frame_tracker.hpp"
 #include "cmocap/tracking/key_direction.hpp"
 #include "cmocap/tracking/tracker.hpp"
 #include "tracking_scenes.hpp"
@@ -103,4 +104,26 @@ TEST(KeyDirection, AKeyRunningTheContoursWayIsLeftAsGivenWhereverItStarts) {
   std::rotate(slid.begin(), slid.begin() + 16, slid.end());
   EXPECT_EQ(cmocap::directed_like(slid, reference, true), slid);
   EXPECT_EQ(cmocap::directed_like(reference, reference, true), reference);
+}
+
+TEST(KeyDirection, ACorrectionDrawnTheOtherWayGoesOnTheContoursWay) {
+  const int last = 8, n = 60;
+  cmocap::InMemoryFrames frames(blob_frames(last + 1, blob_centre));
+  cmocap::FrameTracker tracker(frames, 0, last, {{blob(blob_centre(0), n), true, {}}});
+  for (int t = 0; t < 4; ++t) tracker.advance();
+  // The user redraws the contour at frame 4, the other way round and from another point.
+  Points redrawn = blob(blob_centre(4), n);
+  std::reverse(redrawn.begin(), redrawn.end());
+  std::rotate(redrawn.begin(), redrawn.begin() + 7, redrawn.end());
+  tracker.set_points(0, redrawn);
+  const Points at_correction = tracker.points(0);
+  const Points truth = blob(blob_centre(4), n);
+  for (int i = 0; i < n; ++i) EXPECT_LT(glm::distance(at_correction[static_cast<size_t>(i)], truth[static_cast<size_t>(i)]), 1e-9) << i;
+  while (!tracker.done()) {
+    const cmocap::TrackedFrame f = tracker.advance().front();
+    EXPECT_GT(cmocap::signed_area(f.points), 0.0) << "frame " << f.frame;
+    double worst = 0.0;
+    for (const auto& p : f.points) worst = std::max(worst, off_outline(p, blob_centre(f.frame)));
+    EXPECT_LT(worst, 2.0) << "frame " << f.frame;
+  }
 }

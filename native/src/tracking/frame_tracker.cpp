@@ -194,6 +194,7 @@ FrameTracker::FrameTracker(FrameProvider& frames, int start, int end, std::vecto
     validate_contour(contours[i].points, contours[i].closed, ("contour " + std::to_string(i)).c_str());
     validate_settings(contours[i].settings, "contour " + std::to_string(i) + ": settings.");
     check_follow(contours, i, contours[i].follow);
+    closed_.push_back(contours[i].closed);
     subdivisions_.push_back(
         tracking_subdivision({&contours[i].points}, contours[i].closed, contours[i].settings, frame_size_));
     legs.push_back({start, end, {{start, subdivisions_.back().apply(contours[i].points)}}, contours[i].closed,
@@ -225,7 +226,8 @@ void FrameTracker::set_points(size_t i, const Points& points) {
   if (points.size() != sub.given_size())
     throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
                           std::to_string(sub.given_size()));
-  sweep_->restart(i, sub.apply(points));  // (which validates them: NaN stays NaN between them)
+  validate_contour(points, closed_[i], "contour");
+  sweep_->restart(i, sub.apply(directed_like(points, this->points(i), closed_[i])));
 }
 
 Points FrameTracker::points(size_t i) const {

@@ -41,7 +41,8 @@ class FrameTracker {
   size_t size() const { return count_; }
   // Tracks every contour into the next frame; their results there, in order. Throws OutOfRange when done.
   std::vector<TrackedFrame> advance();
-  // Replaces contour i at the current frame (a user's correction, or a key): tracking goes on from it.
+  // Replaces contour i at the current frame (a user's correction, or a key): tracking goes on from it. Drawn
+  // the other way round from where the contour is, it is numbered backwards first (directed_like).
   void set_points(size_t i, const Points& points);
   // Contour i where tracking goes on from: as advance() returned it, except that points which left the image
   // are where the motion took them, not on its border (TrackedFrame::outside).
@@ -52,6 +53,7 @@ class FrameTracker {
   size_t count_;
   cv::Size frame_size_;
   std::vector<Subdivision> subdivisions_;  // each contour's, for its tracking (tracking_subdivision)
+  std::vector<bool> closed_;               // each contour's
   std::unique_ptr<Sweep> sweep_;
 };
 
