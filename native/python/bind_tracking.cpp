@@ -173,7 +173,8 @@ Units are pixels and iterations; defaults work on real 480p-1080p footage.)doc")
 
   py::class_<TrackSettings>(m, "TrackSettings", R"doc(
 Per-contour tracking settings: motion prediction (LK + RANSAC + local residual), appearance refinement of
-closed contours (GrabCut in a band, points assigned in order), then the snake (`snake_settings`).)doc")
+closed contours (boundary search, or GrabCut in a band), then the snake (`snake_settings`). A value outside what
+its field can be (NaN, a negative size, a share above 1) raises ValueError naming it when tracking starts.)doc")
       .def(py::init<>())
       .def_readwrite("working_size", &TrackSettings::working_size,
                      "Longer side of the image the contour is tracked on, px: larger frames are scaled down to it "

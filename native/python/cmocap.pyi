@@ -326,7 +326,8 @@ class SnakeSettings:
 
 
 class TrackSettings:
-    """Per-contour tracking settings (see docs/api.md, Tracking)."""
+    """Per-contour tracking settings (see docs/api.md, Tracking). A value outside what its field can be (NaN, a
+    negative size, a share above 1) raises ValueError naming it when tracking starts."""
     working_size: int            # px (longer side tracked on; px settings are its pixels; 0: clip's), default 960
     min_working_size: int        # px (shorter clips scaled up to it, motion on their own px; 0: never), default 854
     max_spacing: float           # px, default 0 (no limit; 8: points added between farther ones for the tracking)

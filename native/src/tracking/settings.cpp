@@ -59,10 +59,8 @@ void validate_snake_settings(const SnakeSettings& s, const std::string& what) {
   c.positive("edge_contrast", s.edge_contrast, kMaxWeight);
   c.positive("gvf_mu", s.gvf_mu, 0.25);  // as gradient_vector_flow takes them: unstable above
   c.within("gvf_iterations", s.gvf_iterations, 0.0, 10000.0);
-  c.finite("gravity.x", s.gravity.x);
-  c.finite("gravity.y", s.gravity.y);
-  c.within("gravity.x", std::abs(s.gravity.x), 0.0, kMaxPx);
-  c.within("gravity.y", std::abs(s.gravity.y), 0.0, kMaxPx);
+  c.within("gravity.x", s.gravity.x, -kMaxPx, kMaxPx);
+  c.within("gravity.y", s.gravity.y, -kMaxPx, kMaxPx);
   c.positive("step", s.step, kMaxWeight);
   c.within("iterations", s.iterations, 0.0, kMaxCount);
 }
