@@ -7,6 +7,7 @@
 #include "cmocap/core/errors.hpp"
 #include "cmocap/tracking/key_direction.hpp"
 #include "cmocap/tracking/sweep.hpp"
+#include "cmocap/tracking/tracker.hpp"
 
 namespace cmocap {
 
@@ -237,6 +238,26 @@ Points FrameTracker::points(size_t i) const {
 
 namespace {
 
+// c's keys run the way the contour tracked into each runs (directed_like). A key that runs the other way from
+// the contour or key before it is compared with that contour tracked into the key's frame, since tracking
+// keeps the way round except where it lost the object and numbered it anew (a post splitting the region):
+// then the key follows the tracking, and only a key drawn the other way is turned round.
+void direct_keys(FrameProvider& frames, ContourTrack& c) {
+  const Points* before = &c.points;
+  int before_frame = c.start;
+  const auto direct = [&](int frame, Points& key) {
+    if (directed_like(key, *before, c.closed) != key) {
+      const std::vector<TrackedFrame> into = track_range(frames, before_frame, frame, *before, {}, c.closed, c.settings);
+      key = directed_like(key, into.back().points, c.closed);
+    }
+    before = &key, before_frame = frame;
+  };
+  if (direction(c) > 0)
+    for (auto it = c.keys.begin(); it != c.keys.end(); ++it) direct(it->first, it->second);
+  else
+    for (auto it = c.keys.rbegin(); it != c.keys.rend(); ++it) direct(it->first, it->second);
+}
+
 // track_contours of valid contours.
 std::vector<std::vector<TrackedFrame>> track_valid(FrameProvider& frames, const std::vector<ContourTrack>& contours,
                                                    const TrackProgress& progress) {
@@ -284,18 +305,10 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
     check_follow(contours, k, contours[k].follow);
   }
-  // Keys drawn the other way round put back in the contour's direction, each against the one before it in the
-  // tracking direction; then tracked with points added between those too far apart, and returned with the
-  // contours' own.
+  // Keys drawn the other way round put back in the contour's direction; then tracked with points added
+  // between those too far apart, and returned with the contours' own.
   std::vector<ContourTrack> subdivided = contours;
-  for (ContourTrack& c : subdivided) {
-    const Points* before = &c.points;
-    const auto redirect = [&](Points& key) { key = directed_like(key, *before, c.closed), before = &key; };
-    if (direction(c) > 0)
-      for (auto it = c.keys.begin(); it != c.keys.end(); ++it) redirect(it->second);
-    else
-      for (auto it = c.keys.rbegin(); it != c.keys.rend(); ++it) redirect(it->second);
-  }
+  for (ContourTrack& c : subdivided) direct_keys(frames, c);
   std::vector<Subdivision> subs;
   for (ContourTrack& c : subdivided) {
     std::vector<const Points*> versions{&c.points};

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <utility>
 #include <vector>
 
 #include "cmocap/tracking/assign.hpp"
@@ -13,6 +14,8 @@ namespace {
 // An open key runs the other way when its ends lie nearer reference's other ends than this share of the
 // distances to the same ends (a leg turning by up to about 140 degrees between two keys does not).
 constexpr double kClearlyCrossed = 0.5;
+// A closed key runs the other way when its shape, numbered backwards, fits at least this much better.
+constexpr double kClearlyBetter = 0.5;
 
 glm::dvec2 centroid(const Points& points) {
   glm::dvec2 sum(0.0);
@@ -31,11 +34,20 @@ Points normalised(const Points& points) {
   return out;
 }
 
-bool runs_the_other_way(const Points& key, const Points& reference, bool closed) {
-  if (closed) {
-    const double a = signed_area(key), b = signed_area(reference);
-    return a != 0.0 && b != 0.0 && (a > 0.0) != (b > 0.0);
-  }
+// The sum of squared distances between `reference`'s points and `key`'s turned to fit them best (both
+// normalised), and that turn.
+std::pair<double, size_t> best_fit(const Points& reference, const Points& key) {
+  const size_t n = key.size();
+  std::vector<long> offsets(n);
+  for (size_t i = 0; i < n; ++i) offsets[i] = static_cast<long>(i);
+  const size_t turn = static_cast<size_t>(best_rotation(reference, key, offsets));
+  double cost = 0.0;
+  for (size_t i = 0; i < n; ++i) cost += glm::dot(reference[i] - key[(i + turn) % n], reference[i] - key[(i + turn) % n]);
+  return {cost, turn};
+}
+
+// Open: whether `key`'s ends lie clearly nearer reference's other ends (both centred).
+bool open_runs_the_other_way(const Points& key, const Points& reference) {
   const glm::dvec2 shift = centroid(reference) - centroid(key);
   const glm::dvec2 first = key.front() + shift, last = key.back() + shift;
   const double direct = glm::distance(first, reference.front()) + glm::distance(last, reference.back());
@@ -46,16 +58,22 @@ bool runs_the_other_way(const Points& key, const Points& reference, bool closed)
 }  // namespace
 
 Points directed_like(const Points& key, const Points& reference, bool closed) {
-  if (key.size() != reference.size() || key.size() < 2 || !runs_the_other_way(key, reference, closed)) return key;
   const size_t n = key.size();
+  if (n != reference.size() || n < 2) return key;
   Points backwards(n);
   for (size_t i = 0; i < n; ++i) backwards[i] = key[n - 1 - i];
-  if (!closed) return backwards;
-  // A closed key drawn the other way was drawn anew, so its first point says nothing: it starts where its
-  // shape fits the reference's first point best (both centred and scaled alike).
-  std::vector<long> offsets(n);
-  for (size_t i = 0; i < n; ++i) offsets[i] = static_cast<long>(i);
-  const size_t turn = static_cast<size_t>(best_rotation(normalised(reference), normalised(backwards), offsets));
+  if (!closed) return open_runs_the_other_way(key, reference) ? backwards : key;
+  // Closed: its area's sign says which way a simple contour runs, but a tangled key (points snapped onto both
+  // sides of a post) can have either; so the shape must fit clearly better backwards too, each way turned to
+  // fit best (a symmetric shape fits both alike and is left as it is).
+  const double a = signed_area(key), b = signed_area(reference);
+  if (a == 0.0 || b == 0.0 || (a > 0.0) == (b > 0.0)) return key;
+  const Points shape = normalised(reference);
+  const auto [as_given, unused] = best_fit(shape, normalised(key));
+  const auto [reversed, turn] = best_fit(shape, normalised(backwards));
+  if (!(reversed < kClearlyBetter * as_given)) return key;
+  // Drawn the other way, it was drawn anew, so its first point says nothing: it starts where it fits the
+  // reference's first point best.
   Points out(n);
   for (size_t i = 0; i < n; ++i) out[i] = backwards[(i + turn) % n];
   return out;
