@@ -160,6 +160,23 @@ def test_track_takes_the_points_between_setting_from_the_contour_file(moving_squ
     assert not np.array_equal(alone, body.tracked[FRAMES - 1].points)
 
 
+def test_track_takes_a_key_drawn_the_other_way_round_the_contours_way(moving_square, tmp_path):
+    # The key at the last frame drawn anew, backwards: tracked to as given, every point would cross over.
+    key = (SQUARE + [FRAMES - 1.0, 0.0])[::-1]
+    shot = cf.ContourFile([cf.Contour("body", True, {}, keys={0: SQUARE, FRAMES - 1: key})])
+    contours, out = tmp_path / "in.json", tmp_path / "out.json"
+    cf.save(shot, contours)
+    assert cli.main(["track", "--video", str(moving_square), "--contours", str(contours), "--out", str(out)]) == 0
+    body = cf.load(out).contour("body")
+    area = lambda p: 0.5 * np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1])
+    for frame, tracked in body.tracked.items():
+        assert _distance_to_square(tracked.points, frame).max() < 1.0, frame
+        assert np.sign(area(tracked.points)) == np.sign(area(SQUARE)), frame
+    # The key's own points come back, numbered the contour's way.
+    last = body.tracked[FRAMES - 1].points
+    assert sorted(map(tuple, last)) == sorted(map(tuple, key))
+
+
 def test_track_backward_with_chosen_contour_and_video_from_the_file(moving_square, tmp_path):
     contours = _shot(tmp_path, video=os.path.relpath(moving_square, tmp_path))
     status = cli.main(["track", "--contours", str(contours), "--out", str(contours), "--contour", "body",

@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <string>
+#include <vector>
 
 #include "cmocap/core/errors.hpp"
 
@@ -94,6 +95,44 @@ Points normals(const Points& points, bool closed) {
     if (len > 0.0) out[i] = glm::dvec2(-t.y, t.x) / len;
   }
   return out;
+}
+
+namespace {
+
+// Whether segments (a, b) and (c, d) cross (touching counts).
+bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
+  // The boxes first: most pairs of a contour's edges are far apart.
+  if (std::min(a.x, b.x) > std::max(c.x, d.x) || std::min(c.x, d.x) > std::max(a.x, b.x) ||
+      std::min(a.y, b.y) > std::max(c.y, d.y) || std::min(c.y, d.y) > std::max(a.y, b.y))
+    return false;
+  auto side = [](glm::dvec2 p, glm::dvec2 q, glm::dvec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+  const double d1 = side(c, d, a), d2 = side(c, d, b), d3 = side(a, b, c), d4 = side(a, b, d);
+  return ((d1 > 0) != (d2 > 0) || d1 == 0 || d2 == 0) && ((d3 > 0) != (d4 > 0) || d3 == 0 || d4 == 0);
+}
+
+}  // namespace
+
+// A closed polygon is simple when no two non-adjacent edges cross. Edges in order of their leftmost x, each
+// tested only against the earlier ones whose x range reaches it (a sweep: about n log n, not n^2 / 2 tests).
+bool is_simple(const Points& p) {
+  const size_t n = p.size();
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  const auto left = [&](size_t i) { return std::min(p[i].x, p[(i + 1) % n].x); };
+  const auto right = [&](size_t i) { return std::max(p[i].x, p[(i + 1) % n].x); };
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return left(a) < left(b); });
+  std::vector<size_t> active;
+  for (const size_t i : order) {
+    const double x = left(i);
+    active.erase(std::remove_if(active.begin(), active.end(), [&](size_t j) { return right(j) < x; }), active.end());
+    for (const size_t j : active) {
+      const size_t gap = i > j ? i - j : j - i;
+      if (gap == 1 || gap == n - 1) continue;  // neighbours (through the closing edge too) share a point
+      if (segments_cross(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) return false;
+    }
+    active.push_back(i);
+  }
+  return true;
 }
 
 double signed_area(const Points& points) {

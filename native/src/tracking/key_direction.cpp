@@ -63,15 +63,15 @@ Points directed_like(const Points& key, const Points& reference, bool closed) {
   Points backwards(n);
   for (size_t i = 0; i < n; ++i) backwards[i] = key[n - 1 - i];
   if (!closed) return open_runs_the_other_way(key, reference) ? backwards : key;
-  // Closed: its area's sign says which way a simple contour runs, but a tangled key (points snapped onto both
-  // sides of a post) can have either; so the shape must fit clearly better backwards too, each way turned to
-  // fit best (a symmetric shape fits both alike and is left as it is).
+  // Closed: its area's sign says which way a simple contour runs, but a tangled one (points snapped onto both
+  // sides of a post) can have either; then the shape must fit clearly better backwards too, each way turned to
+  // fit best.
   const double a = signed_area(key), b = signed_area(reference);
   if (a == 0.0 || b == 0.0 || (a > 0.0) == (b > 0.0)) return key;
   const Points shape = normalised(reference);
-  const auto [as_given, unused] = best_fit(shape, normalised(key));
   const auto [reversed, turn] = best_fit(shape, normalised(backwards));
-  if (!(reversed < kClearlyBetter * as_given)) return key;
+  if (!(is_simple(key) && is_simple(reference)) && !(reversed < kClearlyBetter * best_fit(shape, normalised(key)).first))
+    return key;
   // Drawn the other way, it was drawn anew, so its first point says nothing: it starts where it fits the
   // reference's first point best.
   Points out(n);

@@ -39,6 +39,9 @@ Points normals(const Points& points, bool closed);
 // Shoelace area in image coordinates; positive when the points run clockwise on screen (y down).
 double signed_area(const Points& points);
 
+// Whether the closed polygon `points` is simple: no two of its non-adjacent edges cross (touching counts).
+bool is_simple(const Points& points);
+
 // The smallest and largest x and y of the points (both (0, 0) for none).
 struct Bounds {
   glm::dvec2 lo, hi;
