@@ -146,22 +146,27 @@ long best_rotation(const Points& predicted, const Points& samples, const std::ve
     }
     return cost;
   };
-  std::vector<long> order(static_cast<size_t>(std::max(0L, m)));
-  for (long k = 0; k < m; ++k) order[static_cast<size_t>(k)] = k;
-  if (static_cast<double>(n) * static_cast<double>(m) > kOrderedRotations) {
-    const size_t step = std::max<size_t>(1, n / kRankingPoints);
-    std::vector<double> rough(order.size());
-    for (long k = 0; k < m; ++k) rough[static_cast<size_t>(k)] = sum(k, step, [](double) { return true; });
-    std::stable_sort(order.begin(), order.end(), [&](long a, long c) { return rough[static_cast<size_t>(a)] < rough[static_cast<size_t>(c)]; });
-  }
   // A k wins with a lower sum, or an equal one and a lower k: so the visiting order does not change which.
   long shift = 0;
   double best = kInf;
-  for (const long k : order) {
+  const auto visit = [&](long k) {
     const auto better = [&](double cost) { return cost < best || (cost == best && k < shift); };
     const double cost = sum(k, 1, better);
     if (better(cost)) best = cost, shift = k;
+  };
+  if (static_cast<double>(n) * static_cast<double>(m) <= kOrderedRotations) {
+    for (long k = 0; k < m; ++k) visit(k);
+    return shift;
   }
+  const size_t step = std::max<size_t>(1, n / kRankingPoints);
+  std::vector<double> rough(static_cast<size_t>(m));
+  std::vector<long> order(static_cast<size_t>(m));
+  for (long k = 0; k < m; ++k) {
+    rough[static_cast<size_t>(k)] = sum(k, step, [](double) { return true; });
+    order[static_cast<size_t>(k)] = k;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](long a, long c) { return rough[static_cast<size_t>(a)] < rough[static_cast<size_t>(c)]; });
+  for (const long k : order) visit(k);
   return shift;
 }
 

@@ -227,7 +227,7 @@ void FrameTracker::set_points(size_t i, const Points& points) {
   if (points.size() != sub.given_size())
     throw InvalidArgument("contour has " + std::to_string(points.size()) + " points, the tracked one " +
                           std::to_string(sub.given_size()));
-  validate_contour(points, closed_[i], "contour");
+  // (restart validates them: NaN stays NaN through both)
   sweep_->restart(i, sub.apply(directed_like(points, this->points(i), closed_[i])));
 }
 

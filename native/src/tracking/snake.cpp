@@ -175,7 +175,6 @@ Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const
 Points relax_snake(const Points& points, bool closed, const TiledMap& edges, const SnakeSettings& s,
                    const SnakeSystem& system) {
   validate_contour(points, closed, "snake");
-  validate_snake_settings(s, "snake: settings.");
   const int n = static_cast<int>(points.size());
   if (!system.fits(n, closed)) throw InvalidArgument("snake: the system was made for another contour");
   if (edges.channels() != 3) throw InvalidArgument("snake: the edge map must have 3 channels (compute_edge_tile's)");

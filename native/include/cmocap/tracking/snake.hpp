@@ -60,6 +60,8 @@ Points relax_snake(const Points& points, bool closed, const cv::Mat& grey, const
 
 // The same on a frame's shared edge map (compute_edge_tile with the settings' edge_sigma and edge_contrast,
 // see SharedFrame::edge_map) with a system made for this contour (SnakeSystem(points.size(), closed, settings)).
+// The tracking's per-step form: its settings were checked where tracking started (validate_settings), the
+// form above checks them itself.
 Points relax_snake(const Points& points, bool closed, const TiledMap& edges, const SnakeSettings& settings,
                    const SnakeSystem& system);
 
