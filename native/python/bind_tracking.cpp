@@ -349,7 +349,8 @@ contour is tracked back from the later one, then forward drawn towards that by c
 closed: closed or open polyline. settings: cmocap.TrackSettings or None.
 progress: optional callable progress(done, total), called after every frame with the contour-frames tracked
 so far and in all (frames between keys count twice: tracked back, then forward); returning False stops
-tracking there (None or True goes on), and what is returned is what was final by then.
+tracking there (None or True goes on), and what is returned is what was final by then (while a key that
+looks drawn the other way round is checked, by tracking into its frame first, done is 0).
 Returns (points, confidence, outside): (F, N, 2) float64 with F = |end - start| + 1 frames in tracking order
 (the first is start_frame; fewer when progress stopped it: the start frame and the frames reached),
 (F,) confidence in [0, 1], (F, N) bool for points outside the image (tracked ones are returned on its border).

@@ -127,3 +127,34 @@ TEST(KeyDirection, ACorrectionDrawnTheOtherWayGoesOnTheContoursWay) {
     EXPECT_LT(worst, 2.0) << "frame " << f.frame;
   }
 }
+
+TEST(KeyDirection, StoppingWhileAReversedKeyIsCheckedTracksNothing) {
+  const int last = 8, n = 60;
+  cmocap::InMemoryFrames frames(blob_frames(last + 1, blob_centre));
+  Points key = blob(blob_centre(last), n);
+  std::reverse(key.begin(), key.end());
+  cmocap::ContourTrack c;
+  c.start = 0, c.end = last, c.points = blob(blob_centre(0), n), c.keys = {{last, key}};
+  // The key is checked by tracking into its frame first: progress is asked there (nothing done yet, of the
+  // range's frames), and stopping there leaves each contour its start.
+  std::vector<std::pair<long, long>> told;
+  const auto stop_at_once = [&](long done, long total) {
+    told.emplace_back(done, total);
+    return false;
+  };
+  const auto out = cmocap::track_contours(frames, {c}, stop_at_once);
+  ASSERT_EQ(told.size(), 1u);
+  EXPECT_EQ(told[0], std::make_pair(0L, static_cast<long>(2 * last)));  // back from the key, then forward
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].size(), 1u);
+  EXPECT_EQ(out[0][0].frame, 0);
+  EXPECT_EQ(out[0][0].points, c.points);
+  // Going on, the check's frames count for nothing: the tracking reports its own frames as before.
+  told.clear();
+  const auto go_on = [&](long done, long total) {
+    told.emplace_back(done, total);
+    return true;
+  };
+  EXPECT_EQ(cmocap::track_contours(frames, {c}, go_on)[0].size(), static_cast<size_t>(last + 1));
+  EXPECT_EQ(told.back(), std::make_pair(static_cast<long>(2 * last), static_cast<long>(2 * last)));
+}

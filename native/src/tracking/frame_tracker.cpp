@@ -241,21 +241,42 @@ namespace {
 // c's keys run the way the contour tracked into each runs (directed_like). A key that runs the other way from
 // the contour or key before it is compared with that contour tracked into the key's frame, since tracking
 // keeps the way round except where it lost the object and numbered it anew (a post splitting the region):
-// then the key follows the tracking, and only a key drawn the other way is turned round.
-void direct_keys(FrameProvider& frames, ContourTrack& c) {
+// then the key follows the tracking, and only a key drawn the other way is turned round. That tracking asks
+// `going_on` after every frame; returns false when it said stop (the keys checked so far are directed).
+bool direct_keys(FrameProvider& frames, ContourTrack& c, const std::function<bool()>& going_on) {
   const Points* before = &c.points;
   int before_frame = c.start;
   const auto direct = [&](int frame, Points& key) {
     if (directed_like(key, *before, c.closed) != key) {
-      const std::vector<TrackedFrame> into = track_range(frames, before_frame, frame, *before, {}, c.closed, c.settings);
+      const std::vector<TrackedFrame> into = track_range(frames, before_frame, frame, *before, {}, c.closed, c.settings,
+                                                         [&](long, long) { return going_on(); });
+      if (into.back().frame != frame) return false;
       key = directed_like(key, into.back().points, c.closed);
     }
     before = &key, before_frame = frame;
+    return true;
   };
-  if (direction(c) > 0)
-    for (auto it = c.keys.begin(); it != c.keys.end(); ++it) direct(it->first, it->second);
-  else
-    for (auto it = c.keys.rbegin(); it != c.keys.rend(); ++it) direct(it->first, it->second);
+  if (direction(c) > 0) {
+    for (auto it = c.keys.begin(); it != c.keys.end(); ++it)
+      if (!direct(it->first, it->second)) return false;
+  } else {
+    for (auto it = c.keys.rbegin(); it != c.keys.rend(); ++it)
+      if (!direct(it->first, it->second)) return false;
+  }
+  return true;
+}
+
+// The contour-frames tracking `contours` takes, known before any leg is made: the legs back from each one's
+// last key to its start, and the legs forward from its start to its end.
+long frames_to_track(const std::vector<ContourTrack>& contours) {
+  long total = 0;
+  for (const ContourTrack& c : contours) {
+    int last_key = c.start;
+    for (const auto& key : c.keys)
+      if ((key.first - last_key) * direction(c) > 0) last_key = key.first;
+    total += std::abs(last_key - c.start) + std::abs(c.end - c.start);
+  }
+  return total;
 }
 
 // track_contours of valid contours.
@@ -264,11 +285,7 @@ std::vector<std::vector<TrackedFrame>> track_valid(FrameProvider& frames, const 
   const size_t n = contours.size();
   std::vector<ContourPlan> plans;
   for (const ContourTrack& c : contours) plans.push_back(plan(c));
-  // The total is known before any leg is made: the legs back from the last keys, and the legs forward from
-  // every contour's start to its end.
-  long total = 0, done = 0;
-  for (size_t k = 0; k < n; ++k)
-    total += std::abs(plans[k].keys.back() - contours[k].start) + std::abs(contours[k].end - contours[k].start);
+  long total = frames_to_track(contours), done = 0;
 
   // Followers are carried along by the followed contour in the sweeps they share. One that could not be
   // (another direction, or keys of its own where the followed contour has none, so that its legs back have
@@ -307,8 +324,16 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
   }
   // Keys drawn the other way round put back in the contour's direction; then tracked with points added
   // between those too far apart, and returned with the contours' own.
+  // Stopped while checking the keys: nothing is tracked yet, and each contour's result is its start alone.
   std::vector<ContourTrack> subdivided = contours;
-  for (ContourTrack& c : subdivided) direct_keys(frames, c);
+  const long total = frames_to_track(contours);
+  const auto going_on = [&] { return !progress || progress(0, total); };
+  for (ContourTrack& c : subdivided)
+    if (!direct_keys(frames, c, going_on)) {
+      std::vector<std::vector<TrackedFrame>> starts;
+      for (const ContourTrack& s : contours) starts.push_back({{s.start, s.points, 1.0, outside_image(s.points, frames.frame_size())}});
+      return starts;
+    }
   std::vector<Subdivision> subs;
   for (ContourTrack& c : subdivided) {
     std::vector<const Points*> versions{&c.points};
