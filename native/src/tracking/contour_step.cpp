@@ -73,6 +73,12 @@ void keep_on_edge(Points& guess, const Points& before, const SharedFrame& frame,
   }
 }
 
+// Whether the closed contour `after` runs the other way round from `before` (their signed areas' signs differ).
+bool turned_inside_out(const Points& before, const Points& after) {
+  const double a = signed_area(before), b = signed_area(after);
+  return (a > 0.0 && b < 0.0) || (a < 0.0 && b > 0.0);
+}
+
 }  // namespace
 
 bool follows_brightness(bool closed, const TrackSettings& s) { return closed && s.segment && s.follow_brightness; }
@@ -124,6 +130,13 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
       motion = std::min(1.0, est.tracked / 20.0) * est.inliers / std::max(1, est.tracked);
     }
   }
+  // A collapsing contour's points (a post splitting the region), extrapolated or each moved by the corners
+  // near it, can cross over: it would run the other way round from then on, every point numbered from the
+  // far side. Its prediction is then the remembered whole contour (moved on by the global motion, numbered
+  // as it was), for the refinement to find the parts again (docs/benchmarks.md, "A contour collapsing where
+  // a post split it"); else it stays where it is.
+  if (closed && turned_inside_out(at_from, guess))
+    guess = run.whole.size() == guess.size() && !turned_inside_out(at_from, run.whole) ? run.whole : at_from;
 
   if (guide && guide->points.size() == guess.size()) {
     const double w = std::clamp(guide->weight, 0.0, 1.0);
