@@ -2,6 +2,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <exception>
 #include <mutex>
 #include <opencv2/core/utility.hpp>
 
@@ -71,6 +72,26 @@ std::map<int, Points> keys_from(const py::object& keys, const std::string& prefi
     key_map[frame.cast<int>()] = points_from_array(value, what.c_str());
   }
   return key_map;
+}
+
+// Raises `unread`, the error of a frame that could not be read while tracking, as the binding maps it
+// (IndexError, OSError), with what was tracked by then as the exception's `results` attribute.
+[[noreturn]] void raise_keeping(const std::exception_ptr& unread, const py::object& results) {
+  PyObject* type = PyExc_RuntimeError;
+  std::string message;
+  try {
+    std::rethrow_exception(unread);
+  } catch (const OutOfRange& e) {
+    type = PyExc_IndexError, message = e.what();
+  } catch (const IoError& e) {
+    type = PyExc_OSError, message = e.what();
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  const py::object error = py::reinterpret_borrow<py::object>(type)(message);
+  error.attr("results") = results;
+  PyErr_SetObject(type, error.ptr());
+  throw py::error_already_set();
 }
 
 // (points (F, N, 2), confidence (F,), outside (F, N)) of one contour's tracked frames.
@@ -333,10 +354,12 @@ void bind_tracking(py::module_& m) {
         const TrackSettings s = settings_or_default(settings);
         const TrackProgress told = progress_from(progress);
         std::vector<TrackedFrame> tracked;
+        std::exception_ptr unread;
         {
           py::gil_scoped_release release;
-          tracked = track_range(*provider, start_frame, end_frame, start, key_map, closed, s, told);
+          tracked = track_range(*provider, start_frame, end_frame, start, key_map, closed, s, told, &unread);
         }
+        if (unread) raise_keeping(unread, result_arrays(tracked));
         return result_arrays(tracked);
       },
       py::arg("frames"), py::arg("start_frame"), py::arg("points"), py::arg("end_frame"), py::arg("keys") = py::none(),
@@ -355,6 +378,9 @@ Returns (points, confidence, outside): (F, N, 2) float64 with F = |end - start| 
 (the first is start_frame; fewer when progress stopped it: the start frame and the frames reached),
 (F,) confidence in [0, 1], (F, N) bool for points outside the image (tracked ones are returned on its border).
 IndexError for frames outside the clip; ValueError for too few points, NaN, wrong shapes, mismatched keys.
+A frame that cannot be read while tracking (a movie cut short: IndexError; an unreadable image: OSError)
+stops it there: the error is raised with what was tracked by then as its `results` attribute (the tuple
+this returns, the frames reached).
 The GIL is released while tracking; Ctrl-C raises KeyboardInterrupt after the frame being tracked.)doc");
 
   m.def(
@@ -402,12 +428,14 @@ Returns (points (N, 2), confidence float in [0, 1], outside (N,) bool). Errors a
         }
         const TrackProgress told = progress_from(progress);
         std::vector<std::vector<TrackedFrame>> tracked;
+        std::exception_ptr unread;
         {
           py::gil_scoped_release release;
-          tracked = track_contours(*provider, jobs, told);
+          tracked = track_contours(*provider, jobs, told, &unread);
         }
         py::list out;
         for (const auto& t : tracked) out.append(result_arrays(t));
+        if (unread) raise_keeping(unread, out);
         return out;
       },
       py::arg("frames"), py::arg("contours"), py::arg("progress") = py::none(), R"doc(
@@ -421,7 +449,8 @@ contour's motion prediction the motion of contour k (its points carried along by
 in every frame k is tracked through, before its own refinement (docs/api.md, "Followers"). Give a piece of an outline (a
 leg, the back) the whole outline to follow: the outline's colour models hold it where the piece's own
 motion fit slips. Contour k must not follow another. progress: as track_contour's, done and total counting
-every contour's frames. Errors as track_contour (raised before any work), ValueError for a missing or
+every contour's frames. Errors as track_contour (raised before any work; a frame not read while tracking
+raises with the list this returns, each contour's frames reached, as `results`), ValueError for a missing or
 unknown dict field or a bad "follow" (out of range, itself, a follower). The GIL is released while
 tracking.)doc");
 

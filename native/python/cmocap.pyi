@@ -386,6 +386,8 @@ def interpolate_contour(points_a: Points, frame_a: int, points_b: Points, frame_
                         target: int) -> npt.NDArray[np.float64]: ...
 def relax_snake(points: Points, image: npt.NDArray[np.uint8], closed: bool = True,
                 settings: SnakeSettings = ...) -> npt.NDArray[np.float64]: ...
+# A frame that cannot be read while tracking (IndexError: a movie cut short; OSError: an unreadable image) stops
+# track_contour / track_contours there: the error is raised with what was tracked by then as `error.results`.
 def track_contour(frames: Frames, start_frame: int, points: Points, end_frame: int,
                   keys: Optional[dict] = None, closed: bool = True, settings: Optional[TrackSettings] = None,
                   progress: Optional[Callable[[int, int], Optional[bool]]] = None

@@ -211,6 +211,21 @@ def test_track_reports_file_and_range_problems(moving_square, tmp_path, capsys):
     assert not (tmp_path / "out.json").exists()  # nothing written when anything failed
 
 
+def test_a_frame_that_cannot_be_read_stops_tracking_and_keeps_what_was_tracked(moving_square, tmp_path, capsys):
+    (moving_square / "004.png").write_bytes(b"not an image")  # a file damaged on its way
+    shot = cf.ContourFile([cf.Contour("body", True, {}, keys={0: SQUARE})])
+    cf.save(shot, tmp_path / "in.json")
+    out = tmp_path / "out.json"
+    assert cli.main(["track", "--video", str(moving_square), "--contours", str(tmp_path / "in.json"),
+                     "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "cannot read image" in err and "004.png" in err and f"the frames tracked before it are written to {out}" in err
+    kept = cf.load(out).contours[0].tracked
+    assert sorted(kept) == [0, 1, 2, 3]
+    for frame, tracked in kept.items():
+        assert _distance_to_square(tracked.points, frame).max() < 1.0, frame
+
+
 def test_ctrl_c_stops_tracking_and_keeps_what_was_tracked(tmp_path):
     # 300 frames of a square swaying left and right: long enough to interrupt at a tenth of the way.
     folder = tmp_path / "long"

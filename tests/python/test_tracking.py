@@ -86,6 +86,33 @@ def test_progress_is_told_every_frame_and_stopping_keeps_what_is_final():
     assert together[0][0].shape == (3, 8, 2)
 
 
+def test_a_movie_cut_short_stops_tracking_there_and_the_error_keeps_what_was_tracked(tmp_path):
+    # A real H.264 movie of the moving square, its index up front (faststart) and its last 40 % cut off, as a
+    # file still being copied: the frames past the cut cannot be decoded.
+    count = 30
+    for t, frame in enumerate(square_scene(count, step=(1.0, 0.5))):
+        cmocap.write_image(str(tmp_path / f"{t:03d}.png"), frame)
+    movie = tmp_path / "clip.mp4"
+    subprocess.run(["ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-framerate", "25", "-i", str(tmp_path / "%03d.png"),
+                    "-c:v", "libx264", "-crf", "12", "-pix_fmt", "yuv420p", "-movflags", "+faststart", str(movie)],
+                   check=True)
+    data = movie.read_bytes()
+    cut = tmp_path / "cut.mp4"
+    cut.write_bytes(data[:len(data) * 6 // 10])
+    start = square_points(0, step=(1.0, 0.5))
+    with pytest.raises(IndexError, match="frame") as caught:
+        cmocap.track_contour(cmocap.VideoFrames(str(cut)), 0, start, count - 1)
+    points, confidence, outside = caught.value.results
+    reached = len(points)
+    assert 2 < reached < count and confidence.shape == (reached,) and outside.shape == (reached, 8)
+    # What tracking the whole movie only that far gives.
+    whole = cmocap.track_contour(cmocap.VideoFrames(str(movie)), 0, start, reached - 1)
+    np.testing.assert_array_equal(points, whole[0])
+    with pytest.raises(IndexError) as caught:
+        cmocap.track_contours(cmocap.VideoFrames(str(cut)), [dict(points=start, start_frame=0, end_frame=count - 1)])
+    np.testing.assert_array_equal(caught.value.results[0][0], whole[0])
+
+
 def test_progress_errors_reach_the_caller():
     frames = square_scene()
     with pytest.raises(ZeroDivisionError):

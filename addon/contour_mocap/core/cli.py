@@ -184,8 +184,13 @@ def run_track(args, cmocap):
     # (Each job was checked above, naming its contour; the tracker's own checks name it by its place.)
     progress = _Progress()
     interrupt = signal.signal(signal.SIGINT, progress.stop)  # the command line runs in the main thread
+    unread = None  # a frame that could not be read while tracking: what was tracked is written first
     try:
         results = cmocap.track_contours(frames, jobs, progress=progress)
+    except (IndexError, OSError) as error:
+        if not hasattr(error, "results"):
+            raise
+        results, unread = error.results, error
     finally:
         signal.signal(signal.SIGINT, interrupt)
     for contour, job, result in zip(chosen, jobs, results):
@@ -195,6 +200,8 @@ def run_track(args, cmocap):
         shot.video = args.video
     shot.frame_size = tuple(frames.frame_size)
     contour_file.save(shot, args.out)
+    if unread is not None:
+        raise CliError(f"{unread}; the frames tracked before it are written to {args.out}")
     if progress.stopped:
         raise TrackingStopped(f"the frames tracked by then are written to {args.out}")
 

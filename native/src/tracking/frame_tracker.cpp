@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <memory>
 #include <string>
 
 #include "cmocap/core/errors.hpp"
@@ -74,15 +76,35 @@ struct LegResults {
   TrackedFrame& at(int frame) { return frames[static_cast<size_t>(std::abs(frame - first))]; }
 };
 
+// Runs `read` (work that reads frames); returns false when a frame could not be read (OutOfRange: past a
+// clip's last decodable frame; IoError: an unreadable image) and `unread` is given: then it holds the error.
+template <typename Read>
+bool reading(const Read& read, std::exception_ptr* unread) {
+  try {
+    read();
+    return true;
+  } catch (const OutOfRange&) {
+    if (!unread) throw;
+    *unread = std::current_exception();
+  } catch (const IoError&) {
+    if (!unread) throw;
+    *unread = std::current_exception();
+  }
+  return false;
+}
+
 // Tracks the legs through their frames, counting each leg's frame into `done` and asking `progress` after
-// every frame. Returns false when progress said stop (the legs' results so far are kept).
+// every frame. Returns false when progress said stop, or when a frame could not be read and `unread` is given
+// (reading); the legs' results so far are kept.
 bool run_sweep(FrameProvider& frames, int dir, std::vector<Leg> legs, std::vector<LegResults*> results,
-               const TrackProgress& progress, long& done, long total) {
+               const TrackProgress& progress, long& done, long total, std::exception_ptr* unread) {
   if (legs.empty()) return true;
   for (size_t i = 0; i < legs.size(); ++i) results[i]->frames.resize(static_cast<size_t>(std::abs(legs[i].last - legs[i].first)) + 1);
-  Sweep sweep(frames, dir, std::move(legs));
-  while (!sweep.done()) {
-    std::vector<std::optional<TrackedFrame>> step = sweep.advance();
+  std::unique_ptr<Sweep> sweep;  // (its start reads the frames its legs start in)
+  if (!reading([&] { sweep = std::make_unique<Sweep>(frames, dir, std::move(legs)); }, unread)) return false;
+  while (!sweep->done()) {
+    std::vector<std::optional<TrackedFrame>> step;
+    if (!reading([&] { step = sweep->advance(); }, unread)) return false;
     for (size_t i = 0; i < step.size(); ++i)
       if (step[i] && step[i]->frame != results[i]->first) {  // a leg starting after the sweep is given its start
         LegResults& r = *results[i];
@@ -138,11 +160,11 @@ bool follows_in_shared_sweeps(const std::vector<ContourTrack>& contours, const s
 // boundary, not the average of two (which cuts across wherever they disagree), and one key hands over to the
 // next gradually. Legs of one direction and pass share a sweep; a follower follows the contour it follows
 // there, or is carried by `carriers[k]` (that contour's frames tracked before) when given. Returns false when
-// progress said stop.
+// progress said stop or a frame could not be read (run_sweep).
 bool track_stage(FrameProvider& frames, const std::vector<ContourTrack>& contours, const std::vector<ContourPlan>& plans,
                  const std::vector<size_t>& chosen, const std::vector<std::map<int, TrackedFrame>>& carriers,
                  std::vector<LegResults>& forward, std::vector<LegResults>& backward, const TrackProgress& progress,
-                 long& done, long total) {
+                 long& done, long total, std::exception_ptr* unread) {
   std::map<int, std::pair<std::vector<Leg>, std::vector<LegResults*>>> back, ahead;
   std::map<int, std::vector<size_t>> back_contours, ahead_contours;  // per sweep, each leg's contour
   for (size_t k : chosen) {
@@ -159,7 +181,7 @@ bool track_stage(FrameProvider& frames, const std::vector<ContourTrack>& contour
   bool going = true;
   for (auto& [dir, sweep] : back) follow_in_sweep(sweep.first, back_contours[dir], contours);
   for (auto& [dir, sweep] : back)
-    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
+    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total, unread);
   if (!going) return false;  // (stopped while tracking back: not every leg back has results)
 
   for (size_t k : chosen) {
@@ -179,7 +201,7 @@ bool track_stage(FrameProvider& frames, const std::vector<ContourTrack>& contour
   }
   for (auto& [dir, sweep] : ahead) follow_in_sweep(sweep.first, ahead_contours[dir], contours);
   for (auto& [dir, sweep] : ahead)
-    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total);
+    if (going) going = run_sweep(frames, dir, std::move(sweep.first), std::move(sweep.second), progress, done, total, unread);
   return going;
 }
 
@@ -242,14 +264,15 @@ namespace {
 // the contour or key before it is compared with that contour tracked into the key's frame, since tracking
 // keeps the way round except where it lost the object and numbered it anew (a post splitting the region):
 // then the key follows the tracking, and only a key drawn the other way is turned round. That tracking asks
-// `going_on` after every frame; returns false when it said stop (the keys checked so far are directed).
-bool direct_keys(FrameProvider& frames, ContourTrack& c, const std::function<bool()>& going_on) {
+// `going_on` after every frame; returns false when it said stop or a frame could not be read (`unread` as
+// track_contours'; the keys checked so far are directed).
+bool direct_keys(FrameProvider& frames, ContourTrack& c, const std::function<bool()>& going_on, std::exception_ptr* unread) {
   const Points* before = &c.points;
   int before_frame = c.start;
   const auto direct = [&](int frame, Points& key) {
     if (directed_like(key, *before, c.closed) != key) {
       const std::vector<TrackedFrame> into = track_range(frames, before_frame, frame, *before, {}, c.closed, c.settings,
-                                                         [&](long, long) { return going_on(); });
+                                                         [&](long, long) { return going_on(); }, unread);
       if (into.back().frame != frame) return false;
       key = directed_like(key, into.back().points, c.closed);
     }
@@ -281,7 +304,7 @@ long frames_to_track(const std::vector<ContourTrack>& contours) {
 
 // track_contours of valid contours.
 std::vector<std::vector<TrackedFrame>> track_valid(FrameProvider& frames, const std::vector<ContourTrack>& contours,
-                                                   const TrackProgress& progress) {
+                                                   const TrackProgress& progress, std::exception_ptr* unread) {
   const size_t n = contours.size();
   std::vector<ContourPlan> plans;
   for (const ContourTrack& c : contours) plans.push_back(plan(c));
@@ -294,14 +317,14 @@ std::vector<std::vector<TrackedFrame>> track_valid(FrameProvider& frames, const 
   for (size_t k = 0; k < n; ++k) (follows_in_shared_sweeps(contours, plans, k) ? first : later).push_back(k);
   std::vector<LegResults> forward(n), backward(n);
   std::vector<std::map<int, TrackedFrame>> carriers(n);
-  bool going = track_stage(frames, contours, plans, first, carriers, forward, backward, progress, done, total);
+  bool going = track_stage(frames, contours, plans, first, carriers, forward, backward, progress, done, total, unread);
   if (going && !later.empty()) {
     for (size_t k : later) {
       const auto parent = static_cast<size_t>(contours[k].follow);
       for (TrackedFrame& f : reached_frames(contours[parent], forward[parent], frames.frame_size()))
         carriers[k].emplace(f.frame, std::move(f));
     }
-    going = track_stage(frames, contours, plans, later, carriers, forward, backward, progress, done, total);
+    going = track_stage(frames, contours, plans, later, carriers, forward, backward, progress, done, total, unread);
   }
 
   // (Stopped early: the frames each leg forward reached.) Tracked frames as the caller gets them, on the image.
@@ -317,19 +340,20 @@ std::vector<std::vector<TrackedFrame>> track_valid(FrameProvider& frames, const 
 }  // namespace
 
 std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
-                                                      const TrackProgress& progress) {
+                                                      const TrackProgress& progress, std::exception_ptr* unread) {
   for (size_t k = 0; k < contours.size(); ++k) {
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
     check_follow(contours, k, contours[k].follow);
   }
   // Keys drawn the other way round put back in the contour's direction; then tracked with points added
   // between those too far apart, and returned with the contours' own.
-  // Stopped while checking the keys: nothing is tracked yet, and each contour's result is its start alone.
+  // Stopped while checking the keys (or a frame there unread): nothing is tracked yet, and each contour's
+  // result is its start alone.
   std::vector<ContourTrack> subdivided = contours;
   const long total = frames_to_track(contours);
   const auto going_on = [&] { return !progress || progress(0, total); };
   for (ContourTrack& c : subdivided)
-    if (!direct_keys(frames, c, going_on)) {
+    if (!direct_keys(frames, c, going_on, unread)) {
       std::vector<std::vector<TrackedFrame>> starts;
       for (const ContourTrack& s : contours) starts.push_back({{s.start, s.points, 1.0, outside_image(s.points, frames.frame_size())}});
       return starts;
@@ -342,7 +366,7 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     c.points = subs.back().apply(c.points);
     for (auto& key : c.keys) key.second = subs.back().apply(key.second);
   }
-  std::vector<std::vector<TrackedFrame>> out = track_valid(frames, subdivided, progress);
+  std::vector<std::vector<TrackedFrame>> out = track_valid(frames, subdivided, progress, unread);
   for (size_t k = 0; k < out.size(); ++k)
     for (TrackedFrame& f : out[k]) f = given_points(subs[k], std::move(f));
   return out;

@@ -76,8 +76,8 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
 
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,
                                       const std::map<int, Points>& keys, bool closed, const TrackSettings& settings,
-                                      const TrackProgress& progress) {
-  return track_contours(frames, {ContourTrack{start, end, at_start, keys, closed, settings}}, progress).front();
+                                      const TrackProgress& progress, std::exception_ptr* unread) {
+  return track_contours(frames, {ContourTrack{start, end, at_start, keys, closed, settings}}, progress, unread).front();
 }
 
 }  // namespace cmocap

@@ -73,9 +73,10 @@ struct ContourTrack {
 
 // track_range for several contours at once (each may have its own range, keys and settings), sharing
 // per-frame work: result k equals track_range of contour k alone, unless it follows another. Throws as
-// track_range, and InvalidArgument for a bad `follow`, before any work; `progress` as track_range's (`done`
-// counts every contour's frames).
+// track_range, and InvalidArgument for a bad `follow`, before any work; `progress` and `unread` as
+// track_range's (`done` counts every contour's frames; a frame not read stops every contour there).
 std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, const std::vector<ContourTrack>& contours,
-                                                      const TrackProgress& progress = {});
+                                                      const TrackProgress& progress = {},
+                                                      std::exception_ptr* unread = nullptr);
 
 }  // namespace cmocap

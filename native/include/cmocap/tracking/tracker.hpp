@@ -2,6 +2,7 @@
 // Tracking a contour through a clip: per step, a robust motion prediction, appearance refinement onto the
 // object boundary (closed contours) and the snake, with a confidence the user interface can flag.
 
+#include <exception>
 #include <functional>
 #include <map>
 #include <vector>
@@ -48,10 +49,12 @@ TrackedFrame track_step(FrameProvider& frames, int from, int to, const Points& a
 // the contour is tracked through the frames between them twice, so the total counts them twice); when it
 // returns false tracking stops there and the result holds the frames already final: the start frame, then
 // as many frames in tracking order as were reached (a prefix of the full result; only the start frame when
-// it stopped while tracking back from a key).
+// it stopped while tracking back from a key). A frame that cannot be read while tracking (OutOfRange: past a
+// clip's last decodable frame; IoError: an unreadable image) is thrown, or, with `unread`, stops the tracking
+// there as progress would, the error kept in *unread: what was tracked is not lost.
 std::vector<TrackedFrame> track_range(FrameProvider& frames, int start, int end, const Points& at_start,
                                       const std::map<int, Points>& keys, bool closed, const TrackSettings& settings,
-                                      const TrackProgress& progress = {});
+                                      const TrackProgress& progress = {}, std::exception_ptr* unread = nullptr);
 
 // The flags of TrackedFrame::outside for an image of `size`.
 std::vector<bool> outside_image(const Points& points, cv::Size size);
