@@ -86,6 +86,23 @@ TEST(KeyDirection, AClosedKeyDrawnTheOtherWayIsTrackedToAsIfDrawnTheContoursWay)
   for (int i = 0; i < n; ++i) EXPECT_LT(glm::distance(at_key[static_cast<size_t>(i)], truth[static_cast<size_t>(i)]), 1e-9) << i;
 }
 
+TEST(KeyDirection, AKeyDrawnAnewFromAnotherStartKeepsEveryPointOnItsOwnPartOfTheOutline) {
+  const int last = 8, n = 60;
+  cmocap::InMemoryFrames frames(blob_frames(last + 1, blob_centre));
+  // The key drawn the contour's way round but from a point a third of the way round: tracked as given,
+  // every point would slide a third of the way round the outline between the start and the key.
+  Points key = blob(blob_centre(last), n);
+  std::rotate(key.begin(), key.begin() + n / 3, key.end());
+  const auto tracked = cmocap::track_range(frames, 0, last, blob(blob_centre(0), n), {{last, key}}, true, cmocap::TrackSettings{});
+  ASSERT_EQ(tracked.size(), static_cast<size_t>(last + 1));
+  for (const auto& f : tracked) {
+    const Points truth = blob(blob_centre(f.frame), n);
+    double worst = 0.0;
+    for (int i = 0; i < n; ++i) worst = std::max(worst, glm::distance(f.points[static_cast<size_t>(i)], truth[static_cast<size_t>(i)]));
+    EXPECT_LT(worst, 3.0) << "frame " << f.frame;
+  }
+}
+
 TEST(KeyDirection, AnOpenKeyDrawnTheOtherWayIsNumberedFromItsLastPoint) {
   const Points reference{{10, 10}, {20, 12}, {30, 15}, {40, 20}};
   const Points moved_back{{48, 33}, {38, 28}, {28, 25}, {18, 23}};  // the same piece 8 px on, drawn backwards
@@ -97,11 +114,16 @@ TEST(KeyDirection, AnOpenKeyDrawnTheOtherWayIsNumberedFromItsLastPoint) {
   EXPECT_EQ(cmocap::directed_like(turned, reference, false), turned);
 }
 
-TEST(KeyDirection, AKeyRunningTheContoursWayIsLeftAsGivenWhereverItStarts) {
-  // Points slid along the outline by the user: their numbering is theirs, even a third of the way round.
+TEST(KeyDirection, AKeyDrawnFromAnotherStartIsNumberedFromThePointThatFitsTheContoursFirst) {
   const Points reference = blob({100, 95}, 48);
-  Points slid = blob({110, 100}, 48);
-  std::rotate(slid.begin(), slid.begin() + 16, slid.end());
+  const Points moved = blob({110, 100}, 48);  // the blob 10 px on, numbered as the contour
+  // Drawn anew from a point a third of the way round: numbered as the contour again (its points kept).
+  Points redrawn = moved;
+  std::rotate(redrawn.begin(), redrawn.begin() + 16, redrawn.end());
+  EXPECT_EQ(cmocap::directed_like(redrawn, reference, true), moved);
+  // Points slid a little along the outline (3 of 48, under an eighth of the way round) are the user's.
+  Points slid = moved;
+  std::rotate(slid.begin(), slid.begin() + 3, slid.end());
   EXPECT_EQ(cmocap::directed_like(slid, reference, true), slid);
   EXPECT_EQ(cmocap::directed_like(reference, reference, true), reference);
 }

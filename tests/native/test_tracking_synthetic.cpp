@@ -72,9 +72,10 @@ TEST(TrackingSynthetic, TexturedDiscTranslatingAndRotatingStaysOnItsBoundary) {
 }
 
 TEST(TrackingSynthetic, BetweenTwoKeysTheContourStaysOnTheBoundaryAndHandsOverGradually) {
-  // The disc only translates; the key at frame 10 has its points 60 degrees further round than the start's (the
-  // user moved them along the boundary). Averaging the two trackings point by point would cut across the disc
-  // (the midpoint of a 60 degree chord lies 6.7 px inside a 50 px circle).
+  // The disc only translates; at the key at frame 10 the user slid points along the boundary, point 0 by 60
+  // degrees and the others less, down to none on the far side (a slide, not a key drawn anew from another
+  // start, which would be numbered as the contour: KeyDirection.*). Averaging the two trackings point by point
+  // would cut across the disc (the midpoint of a 60 degree chord lies 6.7 px inside a 50 px circle).
   DiscScene scene;
   scene.spin = 0.0;
   const cv::Mat background = tracking_scenes::texture(scene.size, {170, 160, 60}, 40.0, 1);
@@ -86,7 +87,10 @@ TEST(TrackingSynthetic, BetweenTwoKeysTheContourStaysOnTheBoundaryAndHandsOverGr
   const int n = 48;
   const Points start = tracking_scenes::circle(scene.centre(0), scene.radius, n);
   Points key;
-  for (int i = 0; i < n; ++i) key.push_back(tracking_scenes::circle(scene.centre(last), scene.radius, n)[(i + n / 6) % n]);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * kPi * i / n, slid = a + kPi / 3.0 * 0.5 * (1.0 + std::cos(a));
+    key.push_back(scene.centre(last) + scene.radius * glm::dvec2(std::cos(slid), std::sin(slid)));
+  }
   const auto tracked = cmocap::track_range(provider, 0, last, start, {{last, key}}, true, cmocap::TrackSettings{});
   ASSERT_EQ(tracked.size(), static_cast<size_t>(last + 1));
   const auto angle_of_point_0 = [&](int f) {

@@ -260,8 +260,9 @@ Points FrameTracker::points(size_t i) const {
 
 namespace {
 
-// c's keys run the way the contour tracked into each runs (directed_like). A key that runs the other way from
-// the contour or key before it is compared with that contour tracked into the key's frame, since tracking
+// c's keys numbered as the contour tracked into each is (directed_like). A key that looks numbered otherwise
+// than the contour or key before it (the other way round, from another start) is compared with that contour
+// tracked into the key's frame, since tracking
 // keeps the way round except where it lost the object and numbered it anew (a post splitting the region):
 // then the key follows the tracking, and only a key drawn the other way is turned round. That tracking asks
 // `going_on` after every frame; returns false when it said stop or a frame could not be read (`unread` as

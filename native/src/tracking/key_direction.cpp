@@ -1,5 +1,6 @@
 #include "cmocap/tracking/key_direction.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <utility>
@@ -14,8 +15,10 @@ namespace {
 // An open key runs the other way when its ends lie nearer reference's other ends than this share of the
 // distances to the same ends (a leg turning by up to about 140 degrees between two keys does not).
 constexpr double kClearlyCrossed = 0.5;
-// A closed key runs the other way when its shape, numbered backwards, fits at least this much better.
+// A closed key runs the other way when its shape, numbered backwards, fits at least this much better; one
+// running the same way starts elsewhere when it fits this much better turned by at least kFarTurn of its points.
 constexpr double kClearlyBetter = 0.5;
+constexpr double kFarTurn = 0.125;
 
 glm::dvec2 centroid(const Points& points) {
   glm::dvec2 sum(0.0);
@@ -55,6 +58,23 @@ bool open_runs_the_other_way(const Points& key, const Points& reference) {
   return crossed < kClearlyCrossed * direct;
 }
 
+// `key` (running reference's way) numbered from the point that fits reference's first best when that is
+// clearly better and far round (a key drawn anew from another start), else as it is: points slid a little
+// along the outline by a user stay theirs. `shape` is reference normalised.
+Points started_like(const Points& key, const Points& shape) {
+  const size_t n = key.size();
+  const Points turned = normalised(key);
+  const auto [best, turn] = best_fit(shape, turned);
+  const size_t far = std::min(turn, n - turn);
+  if (static_cast<double>(far) < kFarTurn * static_cast<double>(n)) return key;
+  double as_given = 0.0;
+  for (size_t i = 0; i < n; ++i) as_given += glm::dot(shape[i] - turned[i], shape[i] - turned[i]);
+  if (!(best < kClearlyBetter * as_given)) return key;
+  Points out(n);
+  for (size_t i = 0; i < n; ++i) out[i] = key[(i + turn) % n];
+  return out;
+}
+
 }  // namespace
 
 Points directed_like(const Points& key, const Points& reference, bool closed) {
@@ -67,8 +87,9 @@ Points directed_like(const Points& key, const Points& reference, bool closed) {
   // sides of a post) can have either; then the shape must fit clearly better backwards too, each way turned to
   // fit best.
   const double a = signed_area(key), b = signed_area(reference);
-  if (a == 0.0 || b == 0.0 || (a > 0.0) == (b > 0.0)) return key;
+  if (a == 0.0 || b == 0.0) return key;
   const Points shape = normalised(reference);
+  if ((a > 0.0) == (b > 0.0)) return started_like(key, shape);
   const auto [reversed, turn] = best_fit(shape, normalised(backwards));
   if (!(is_simple(key) && is_simple(reference)) && !(reversed < kClearlyBetter * best_fit(shape, normalised(key)).first))
     return key;
