@@ -262,30 +262,24 @@ namespace {
 
 // c's keys numbered as the contour tracked into each is (directed_like). A key that looks numbered otherwise
 // than the contour or key before it (the other way round, from another start) is compared with that contour
-// tracked into the key's frame, since tracking
-// keeps the way round except where it lost the object and numbered it anew (a post splitting the region):
-// then the key follows the tracking, and only a key drawn the other way is turned round. That tracking asks
-// `going_on` after every frame; returns false when it said stop or a frame could not be read (`unread` as
-// track_contours'; the keys checked so far are directed).
+// tracked into the key's frame, since tracking keeps its numbering except where it lost the object and
+// numbered it anew (a post splitting the region): then the key follows the tracking, and only a key drawn
+// anew is numbered again. That tracking asks `going_on` after every frame; returns false when it said stop or
+// a frame could not be read (`unread` as track_contours'; the keys checked so far are numbered).
 bool direct_keys(FrameProvider& frames, ContourTrack& c, const std::function<bool()>& going_on, std::exception_ptr* unread) {
+  std::vector<std::pair<const int, Points>*> in_order;  // in tracking order
+  for (auto& key : c.keys) in_order.push_back(&key);
+  if (direction(c) < 0) std::reverse(in_order.begin(), in_order.end());
   const Points* before = &c.points;
   int before_frame = c.start;
-  const auto direct = [&](int frame, Points& key) {
-    if (directed_like(key, *before, c.closed) != key) {
-      const std::vector<TrackedFrame> into = track_range(frames, before_frame, frame, *before, {}, c.closed, c.settings,
-                                                         [&](long, long) { return going_on(); }, unread);
-      if (into.back().frame != frame) return false;
-      key = directed_like(key, into.back().points, c.closed);
+  for (auto* key : in_order) {
+    if (directed_like(key->second, *before, c.closed) != key->second) {
+      const std::vector<TrackedFrame> into = track_range(frames, before_frame, key->first, *before, {}, c.closed,
+                                                         c.settings, [&](long, long) { return going_on(); }, unread);
+      if (into.back().frame != key->first) return false;
+      key->second = directed_like(key->second, into.back().points, c.closed);
     }
-    before = &key, before_frame = frame;
-    return true;
-  };
-  if (direction(c) > 0) {
-    for (auto it = c.keys.begin(); it != c.keys.end(); ++it)
-      if (!direct(it->first, it->second)) return false;
-  } else {
-    for (auto it = c.keys.rbegin(); it != c.keys.rend(); ++it)
-      if (!direct(it->first, it->second)) return false;
+    before = &key->second, before_frame = key->first;
   }
   return true;
 }
