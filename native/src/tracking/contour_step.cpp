@@ -134,8 +134,10 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
   // near it, can cross over: it would run the other way round from then on, every point numbered from the
   // far side. Its prediction is then the remembered whole contour (moved on by the global motion, numbered
   // as it was), for the refinement to find the parts again (docs/benchmarks.md, "A contour collapsing where
-  // a post split it"); else it stays where it is.
-  if (closed && turned_inside_out(at_from, guess))
+  // a post split it"); else it stays where it is. (The area its motion gives it is then not changed by the
+  // step: the remembered contour's jump back to its size is no motion.)
+  const bool inside_out = closed && turned_inside_out(at_from, guess);
+  if (inside_out)
     guess = run.whole.size() == guess.size() && !turned_inside_out(at_from, run.whole) ? run.whole : at_from;
 
   if (guide && guide->points.size() == guess.size()) {
@@ -143,7 +145,7 @@ TrackedFrame step_run(ContourRun& run, SharedFrame& from, SharedFrame& to, const
     for (size_t i = 0; i < guess.size(); ++i) guess[i] = (1.0 - w) * guess[i] + w * guide->points[i];
   }
 
-  if (closed) {
+  if (closed && !inside_out) {
     const double before = std::abs(signed_area(at_from)), predicted = std::abs(signed_area(guess));
     if (before > 0.0) run.predicted_area *= predicted / before;
   }
