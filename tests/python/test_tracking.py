@@ -111,6 +111,15 @@ def test_a_movie_cut_short_stops_tracking_there_and_the_error_keeps_what_was_tra
     with pytest.raises(IndexError) as caught:
         cmocap.track_contours(cmocap.VideoFrames(str(cut)), [dict(points=start, start_frame=0, end_frame=count - 1)])
     np.testing.assert_array_equal(caught.value.results[0][0], whole[0])
+    # Frame by frame, the frame past the cut raises and the tracker stays where it was, as often as asked.
+    tracker = cmocap.FrameTracker(cmocap.VideoFrames(str(cut)), 0, count - 1, [dict(points=start)])
+    for _ in range(reached - 1):
+        tracker.advance()
+    for _ in range(2):
+        with pytest.raises(IndexError):
+            tracker.advance()
+        assert tracker.frame == reached - 1
+        np.testing.assert_array_equal(tracker.points(0), whole[0][-1])
 
 
 def test_progress_errors_reach_the_caller():
