@@ -80,15 +80,17 @@ struct LegResults {
 // clip's last decodable frame; IoError: an unreadable image) and `unread` is given: then it holds the error.
 template <typename Read>
 bool reading(const Read& read, std::exception_ptr* unread) {
+  const auto keep = [unread] {  // (in a handler: `throw;` rethrows what it caught)
+    if (!unread) throw;
+    *unread = std::current_exception();
+  };
   try {
     read();
     return true;
   } catch (const OutOfRange&) {
-    if (!unread) throw;
-    *unread = std::current_exception();
+    keep();
   } catch (const IoError&) {
-    if (!unread) throw;
-    *unread = std::current_exception();
+    keep();
   }
   return false;
 }
@@ -340,17 +342,17 @@ std::vector<std::vector<TrackedFrame>> track_contours(FrameProvider& frames, con
     check_contour(frames, contours[k], contours.size() > 1 ? "contour " + std::to_string(k) + ": " : "");
     check_follow(contours, k, contours[k].follow);
   }
-  // Keys drawn the other way round put back in the contour's direction; then tracked with points added
-  // between those too far apart, and returned with the contours' own.
-  // Stopped while checking the keys (or a frame there unread): nothing is tracked yet, and each contour's
-  // result is its start alone.
+  // Keys numbered as the contour (drawn backwards or anew: direct_keys); then tracked with points added
+  // between those too far apart, and returned with the contours' own. Stopped while checking the keys (or a
+  // frame there unread): nothing is tracked yet, and each contour's result is its start alone.
   std::vector<ContourTrack> subdivided = contours;
   const long total = frames_to_track(contours);
   const auto going_on = [&] { return !progress || progress(0, total); };
   for (ContourTrack& c : subdivided)
     if (!direct_keys(frames, c, going_on, unread)) {
       std::vector<std::vector<TrackedFrame>> starts;
-      for (const ContourTrack& s : contours) starts.push_back({{s.start, s.points, 1.0, outside_image(s.points, frames.frame_size())}});
+      LegResults none;
+      for (const ContourTrack& s : contours) starts.push_back(reached_frames(s, none, frames.frame_size()));
       return starts;
     }
   std::vector<Subdivision> subs;

@@ -58,6 +58,13 @@ bool open_runs_the_other_way(const Points& key, const Points& reference) {
   return crossed < kClearlyCrossed * direct;
 }
 
+// `points` numbered from its point `turn`.
+Points numbered_from(const Points& points, size_t turn) {
+  Points out(points.size());
+  for (size_t i = 0; i < points.size(); ++i) out[i] = points[(i + turn) % points.size()];
+  return out;
+}
+
 // `key` (running reference's way) numbered from the point that fits reference's first best when that is
 // clearly better and far round (a key drawn anew from another start), else as it is: points slid a little
 // along the outline by a user stay theirs. `shape` is reference normalised.
@@ -69,19 +76,14 @@ Points started_like(const Points& key, const Points& shape) {
   if (static_cast<double>(far) < kFarTurn * static_cast<double>(n)) return key;
   double as_given = 0.0;
   for (size_t i = 0; i < n; ++i) as_given += glm::dot(shape[i] - turned[i], shape[i] - turned[i]);
-  if (!(best < kClearlyBetter * as_given)) return key;
-  Points out(n);
-  for (size_t i = 0; i < n; ++i) out[i] = key[(i + turn) % n];
-  return out;
+  return best < kClearlyBetter * as_given ? numbered_from(key, turn) : key;
 }
 
 }  // namespace
 
 Points directed_like(const Points& key, const Points& reference, bool closed) {
-  const size_t n = key.size();
-  if (n != reference.size() || n < 2) return key;
-  Points backwards(n);
-  for (size_t i = 0; i < n; ++i) backwards[i] = key[n - 1 - i];
+  if (key.size() != reference.size() || key.size() < 2) return key;
+  const Points backwards(key.rbegin(), key.rend());
   if (!closed) return open_runs_the_other_way(key, reference) ? backwards : key;
   // Closed: its area's sign says which way a simple contour runs, but a tangled one (points snapped onto both
   // sides of a post) can have either; then the shape must fit clearly better backwards too, each way turned to
@@ -95,9 +97,7 @@ Points directed_like(const Points& key, const Points& reference, bool closed) {
     return key;
   // Drawn the other way, it was drawn anew, so its first point says nothing: it starts where it fits the
   // reference's first point best.
-  Points out(n);
-  for (size_t i = 0; i < n; ++i) out[i] = backwards[(i + turn) % n];
-  return out;
+  return numbered_from(backwards, turn);
 }
 
 }  // namespace cmocap
